@@ -1,0 +1,23 @@
+# Common compile options for every twoPhaseSph target: sph_target_defaults(<target>)
+function(sph_target_defaults tgt)
+  target_compile_options(${tgt} PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Wno-unused-parameter)
+  if(SPH_NATIVE)
+    target_compile_options(${tgt} PRIVATE -march=native)
+  endif()
+endfunction()
+
+# sph_application(<name> SOURCES ... LIBS ...): an executable in build/bin
+function(sph_application name)
+  cmake_parse_arguments(A "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${A_SOURCES})
+  target_link_libraries(${name} PRIVATE ${A_LIBS})
+  sph_target_defaults(${name})
+  # -help text = header comment of main.C (etc/cmake/SphUsage.cmake)
+  list(GET A_SOURCES 0 _first)
+  get_filename_component(_firstName "${_first}" NAME)
+  if(_firstName STREQUAL "main.C" OR _firstName STREQUAL "main.cpp")
+    sph_embed_usage(${name} "${_first}")
+  endif()
+endfunction()
+
+include(SphUsage)

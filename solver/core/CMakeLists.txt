@@ -1,0 +1,7 @@
+# sph::core: physics-free infrastructure (dictionaries, arguments, time, log)
+file(GLOB SPH_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.C)
+add_library(sph_core ${SPH_CORE_SOURCES})
+add_library(sph::core ALIAS sph_core)
+target_include_directories(sph_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(sph_core PRIVATE SPH_VERSION="${PROJECT_VERSION}")
+sph_target_defaults(sph_core)

@@ -1,0 +1,132 @@
+/*---------------------------------------------------------------------------*\
+  twoPhaseSph: ParticleSet
+
+  Structure-of-arrays storage of every particle of a case: fluid particles of
+  every phase, wall particles and body particles. This is the state that is
+  saved to <time>/particles.h5 and restarted from, so it holds everything that
+  evolves in time (leapfrog half-step values included).
+
+  Conventions
+  - x, y: position at time level n (double precision).
+  - u, v: velocity at the half step n-1/2 (the leapfrog's stored velocity).
+  - rho:  density at the half step n-1/2; p: pressure from the last force
+          evaluation (for output and for the boundary treatments).
+  - ax, ay, drho: accelerations and density rate of the last force evaluation
+          (needed to continue a leapfrog run bitwise after a restart).
+  - nx, ny: wall/body particles only: unit normal of the wall surface at the
+          particle's foot point, pointing out of the solid into the fluid
+          ("outward" from the solid); zero for fluid particles.
+  - wx, wy: wall/body particles only: the foot point on the wall surface
+          (the gmsh curve) closest to the particle.
+  - m: mass; phase: index into the case's phase list; kind: ParticleKind;
+    id: unique, stable through reordering; layer: wall layer index (0 next to
+    the fluid), -1 for fluid; group: index of the wall patch or body the
+    particle belongs to, -1 for fluid.
+\*---------------------------------------------------------------------------*/
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace sph
+{
+
+enum class ParticleKind : std::uint8_t { fluid = 0, wall = 1, body = 2 };
+
+struct ParticleSet
+{
+    std::vector<double> x, y, u, v, rho, p, ax, ay, drho, m, nx, ny, wx, wy;
+    std::vector<std::int32_t> phase, layer, group;
+    std::vector<std::uint8_t> kind;
+    std::vector<std::int64_t> id;
+
+    std::size_t size() const { return x.size(); }
+
+    //- Visit every real field with its name (used by I/O and reordering)
+    template<class F> void forEachReal(F&& f)
+    {
+        f("x", x); f("y", y); f("u", u); f("v", v); f("rho", rho); f("p", p);
+        f("ax", ax); f("ay", ay); f("drho", drho); f("m", m);
+        f("nx", nx); f("ny", ny); f("wx", wx); f("wy", wy);
+    }
+    template<class F> void forEachReal(F&& f) const
+    {
+        const_cast<ParticleSet&>(*this).forEachReal(
+            [&](const char* n, std::vector<double>& a) { f(n, static_cast<const std::vector<double>&>(a)); });
+    }
+    //- Visit every integer field with its name
+    template<class F> void forEachInt(F&& f)
+    {
+        f("phase", phase); f("layer", layer); f("group", group); f("kind", kind); f("id", id);
+    }
+    template<class F> void forEachInt(F&& f) const
+    {
+        const_cast<ParticleSet&>(*this).forEachInt(
+            [&](const char* n, auto& a) { f(n, static_cast<const std::remove_reference_t<decltype(a)>&>(a)); });
+    }
+
+    void resize(std::size_t n)
+    {
+        forEachReal([n](const char*, auto& a) { a.resize(n, 0.0); });
+        forEachInt([n](const char*, auto& a) { a.resize(n, 0); });
+    }
+
+    //- Append one particle with the given core values; others zero
+    //  (layer and group -1 for fluid).
+    std::size_t push(double px, double py, double mass, double density,
+                     ParticleKind k, std::int32_t ph)
+    {
+        const std::size_t i = size();
+        resize(i + 1);
+        x[i] = px; y[i] = py; m[i] = mass; rho[i] = density;
+        kind[i] = static_cast<std::uint8_t>(k); phase[i] = ph;
+        layer[i] = -1; group[i] = -1;
+        id[i] = static_cast<std::int64_t>(i);
+        return i;
+    }
+
+    void append(const ParticleSet& o)
+    {
+        forEachReal([&o](const char* n, auto& a) {
+            o.forEachReal([&](const char* on, const auto& b) {
+                if (std::string(n) == on) a.insert(a.end(), b.begin(), b.end()); });
+        });
+        forEachInt([&o](const char* n, auto& a) {
+            o.forEachInt([&](const char* on, const auto& b) {
+                if (std::string(n) == on) for (auto val : b) a.push_back(static_cast<std::remove_reference_t<decltype(a[0])>>(val)); });
+        });
+    }
+
+    //- Reorder: new[i] = old[order[i]]
+    void permute(const std::vector<std::uint32_t>& order, std::vector<double>& rbuf)
+    {
+        rbuf.resize(order.size());
+        forEachReal([&](const char*, std::vector<double>& a) {
+            for (std::size_t i = 0; i < order.size(); ++i) rbuf[i] = a[order[i]];
+            a.swap(rbuf);
+        });
+        forEachInt([&](const char*, auto& a) {
+            auto tmp = a;
+            for (std::size_t i = 0; i < order.size(); ++i) a[i] = tmp[order[i]];
+        });
+    }
+
+    bool isFluid(std::size_t i) const { return kind[i] == static_cast<std::uint8_t>(ParticleKind::fluid); }
+};
+
+//- Scalar state that goes with the particles in a state file
+struct StateInfo
+{
+    double time = 0.0;        //!< simulated time of level n [s]
+    std::int64_t step = 0;    //!< time step index n
+    double dt = 0.0;          //!< last time step dt^{n-1} [s]
+    double dx = 0.0;          //!< particle spacing [m]
+    double h = 0.0;           //!< smoothing length [m]
+    std::vector<std::string> phaseNames;   //!< phase index -> name
+    std::vector<std::string> groupNames;   //!< wall/body group index -> name
+};
+
+} // namespace sph

@@ -1,0 +1,385 @@
+#include "StateFile.H"
+
+#include "Error.H"
+
+#include <hdf5.h>
+
+#include <cstring>
+#include <string>
+#include <system_error>
+#include <type_traits>
+#include <vector>
+
+namespace sph
+{
+namespace
+{
+
+//- Owns one HDF5 identifier and closes it with the matching H5?close
+class H5Id
+{
+public:
+    using Closer = herr_t (*)(hid_t);
+    H5Id() = default;
+    H5Id(hid_t id, Closer c) : id_(id), close_(c) {}
+    H5Id(const H5Id&) = delete;
+    H5Id& operator=(const H5Id&) = delete;
+    H5Id(H5Id&& o) noexcept : id_(o.id_), close_(o.close_) { o.id_ = -1; }
+    H5Id& operator=(H5Id&& o) noexcept
+    {
+        if (this != &o) { reset(); id_ = o.id_; close_ = o.close_; o.id_ = -1; }
+        return *this;
+    }
+    ~H5Id() { reset(); }
+    void reset()
+    {
+        if (id_ >= 0 && close_) close_(id_);
+        id_ = -1;
+    }
+    //- Close now and report failure (used for the file, where close flushes)
+    bool close()
+    {
+        const bool ok = id_ < 0 || !close_ || close_(id_) >= 0;
+        id_ = -1;
+        return ok;
+    }
+    hid_t get() const { return id_; }
+    bool valid() const { return id_ >= 0; }
+    operator hid_t() const { return id_; }
+
+private:
+    hid_t id_ = -1;
+    Closer close_ = nullptr;
+};
+
+//- Silences HDF5's automatic error printing while in scope; our own
+//  FatalErrors carry the message instead.
+class H5Quiet
+{
+public:
+    H5Quiet()
+    {
+        H5Eget_auto2(H5E_DEFAULT, &func_, &data_);
+        H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+    }
+    ~H5Quiet() { H5Eset_auto2(H5E_DEFAULT, func_, data_); }
+    H5Quiet(const H5Quiet&) = delete;
+    H5Quiet& operator=(const H5Quiet&) = delete;
+
+private:
+    H5E_auto2_t func_ = nullptr;
+    void* data_ = nullptr;
+};
+
+//- The innermost message of the current HDF5 error stack ("" if none)
+std::string h5Message()
+{
+    std::string msg;
+    H5Ewalk2(H5E_DEFAULT, H5E_WALK_UPWARD,
+             [](unsigned n, const H5E_error2_t* e, void* d) -> herr_t {
+                 if (n == 0 && e->desc) *static_cast<std::string*>(d) = e->desc;
+                 return 0;
+             },
+             &msg);
+    H5Eclear2(H5E_DEFAULT);
+    return msg;
+}
+
+[[noreturn]] void fail(const std::filesystem::path& file, const std::string& what)
+{
+    const std::string h5 = h5Message();
+    throw FatalError(file.string() + ": " + what + (h5.empty() ? "" : " (HDF5: " + h5 + ")"));
+}
+
+template<class T> struct H5Types;
+template<> struct H5Types<double>
+{
+    static hid_t file() { return H5T_IEEE_F64LE; }
+    static hid_t mem() { return H5T_NATIVE_DOUBLE; }
+    static constexpr H5T_class_t cls = H5T_FLOAT;
+};
+template<> struct H5Types<std::int32_t>
+{
+    static hid_t file() { return H5T_STD_I32LE; }
+    static hid_t mem() { return H5T_NATIVE_INT32; }
+    static constexpr H5T_class_t cls = H5T_INTEGER;
+};
+template<> struct H5Types<std::uint8_t>
+{
+    static hid_t file() { return H5T_STD_U8LE; }
+    static hid_t mem() { return H5T_NATIVE_UINT8; }
+    static constexpr H5T_class_t cls = H5T_INTEGER;
+};
+template<> struct H5Types<std::int64_t>
+{
+    static hid_t file() { return H5T_STD_I64LE; }
+    static hid_t mem() { return H5T_NATIVE_INT64; }
+    static constexpr H5T_class_t cls = H5T_INTEGER;
+};
+
+H5Id vlenStringType()
+{
+    H5Id t(H5Tcopy(H5T_C_S1), H5Tclose);
+    H5Tset_size(t, H5T_VARIABLE);
+    H5Tset_cset(t, H5T_CSET_UTF8);
+    return t;
+}
+
+// ---------------------------------------------------------------- writing
+
+template<class T>
+void writeScalarAttr(const std::filesystem::path& file, hid_t loc, const char* name, const T& value)
+{
+    H5Id space(H5Screate(H5S_SCALAR), H5Sclose);
+    H5Id attr(H5Acreate2(loc, name, H5Types<T>::file(), space, H5P_DEFAULT, H5P_DEFAULT), H5Aclose);
+    if (!attr.valid() || H5Awrite(attr, H5Types<T>::mem(), &value) < 0)
+        fail(file, std::string("cannot write attribute '") + name + "'");
+}
+
+void writeStringAttr(const std::filesystem::path& file, hid_t loc, const char* name, const std::string& value)
+{
+    H5Id type = vlenStringType();
+    H5Id space(H5Screate(H5S_SCALAR), H5Sclose);
+    H5Id attr(H5Acreate2(loc, name, type, space, H5P_DEFAULT, H5P_DEFAULT), H5Aclose);
+    const char* s = value.c_str();
+    if (!attr.valid() || H5Awrite(attr, type, &s) < 0)
+        fail(file, std::string("cannot write attribute '") + name + "'");
+}
+
+void writeStringArrayAttr(const std::filesystem::path& file, hid_t loc, const char* name,
+                          const std::vector<std::string>& values)
+{
+    H5Id type = vlenStringType();
+    const hsize_t n = values.size();
+    H5Id space(H5Screate_simple(1, &n, nullptr), H5Sclose);
+    H5Id attr(H5Acreate2(loc, name, type, space, H5P_DEFAULT, H5P_DEFAULT), H5Aclose);
+    std::vector<const char*> ptrs;
+    ptrs.reserve(values.size());
+    for (const auto& v : values) ptrs.push_back(v.c_str());
+    if (!attr.valid() || (n > 0 && H5Awrite(attr, type, ptrs.data()) < 0))
+        fail(file, std::string("cannot write attribute '") + name + "'");
+}
+
+template<class T>
+void writeDataset(const std::filesystem::path& file, hid_t group, const char* name, const std::vector<T>& a)
+{
+    const hsize_t n = a.size();
+    H5Id space(H5Screate_simple(1, &n, nullptr), H5Sclose);
+    H5Id ds(H5Dcreate2(group, name, H5Types<T>::file(), space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
+            H5Dclose);
+    if (!ds.valid() || (n > 0 && H5Dwrite(ds, H5Types<T>::mem(), H5S_ALL, H5S_ALL, H5P_DEFAULT, a.data()) < 0))
+        fail(file, std::string("cannot write dataset /particles/") + name);
+}
+
+void writeFile(const std::filesystem::path& tmp, const std::filesystem::path& file,
+               const ParticleSet& p, const StateInfo& info)
+{
+    const std::size_t n = p.size();
+    p.forEachReal([&](const char* name, const auto& a) {
+        if (a.size() != n)
+            throw FatalError(file.string() + ": cannot write: field '" + name + "' has " + std::to_string(a.size())
+                             + " values, x has " + std::to_string(n));
+    });
+    p.forEachInt([&](const char* name, const auto& a) {
+        if (a.size() != n)
+            throw FatalError(file.string() + ": cannot write: field '" + name + "' has " + std::to_string(a.size())
+                             + " values, x has " + std::to_string(n));
+    });
+
+    H5Id f(H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose);
+    if (!f.valid()) fail(file, "cannot create '" + tmp.string() + "'");
+
+    writeStringAttr(file, f, "format", stateFileFormat);
+    writeScalarAttr(file, f, "nParticles", static_cast<std::int64_t>(n));
+    writeScalarAttr(file, f, "time", info.time);
+    writeScalarAttr(file, f, "step", info.step);
+    writeScalarAttr(file, f, "dt", info.dt);
+    writeScalarAttr(file, f, "dx", info.dx);
+    writeScalarAttr(file, f, "h", info.h);
+    writeStringArrayAttr(file, f, "phaseNames", info.phaseNames);
+    writeStringArrayAttr(file, f, "groupNames", info.groupNames);
+
+    {
+        H5Id g(H5Gcreate2(f, "particles", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose);
+        if (!g.valid()) fail(file, "cannot create group /particles");
+        p.forEachReal([&](const char* name, const auto& a) { writeDataset(file, g, name, a); });
+        p.forEachInt([&](const char* name, const auto& a) { writeDataset(file, g, name, a); });
+    }
+    if (!f.close()) fail(file, "cannot close '" + tmp.string() + "' (disk full?)");
+}
+
+// ---------------------------------------------------------------- reading
+
+H5Id openAttr(const std::filesystem::path& file, hid_t loc, const char* name)
+{
+    const htri_t e = H5Aexists(loc, name);
+    if (e <= 0) fail(file, std::string("attribute '") + name + "' missing (not a twoPhaseSph state file?)");
+    H5Id a(H5Aopen(loc, name, H5P_DEFAULT), H5Aclose);
+    if (!a.valid()) fail(file, std::string("cannot open attribute '") + name + "'");
+    return a;
+}
+
+hssize_t attrSize(const H5Id& a)
+{
+    H5Id space(H5Aget_space(a), H5Sclose);
+    return H5Sget_simple_extent_npoints(space);
+}
+
+template<class T>
+T readScalarAttr(const std::filesystem::path& file, hid_t loc, const char* name)
+{
+    H5Id a = openAttr(file, loc, name);
+    H5Id type(H5Aget_type(a), H5Tclose);
+    const H5T_class_t cls = H5Tget_class(type);
+    if (cls != H5T_INTEGER && cls != H5T_FLOAT)
+        fail(file, std::string("attribute '") + name + "' is not a number");
+    if (std::is_integral_v<T> && cls != H5T_INTEGER)
+        fail(file, std::string("attribute '") + name + "' must be an integer");
+    if (attrSize(a) != 1) fail(file, std::string("attribute '") + name + "' must be a single value");
+    T v{};
+    if (H5Aread(a, H5Types<T>::mem(), &v) < 0) fail(file, std::string("cannot read attribute '") + name + "'");
+    return v;
+}
+
+std::vector<std::string> readStringsAttr(const std::filesystem::path& file, hid_t loc, const char* name)
+{
+    H5Id a = openAttr(file, loc, name);
+    H5Id type(H5Aget_type(a), H5Tclose);
+    if (H5Tget_class(type) != H5T_STRING) fail(file, std::string("attribute '") + name + "' is not a string");
+    const hssize_t n = attrSize(a);
+    std::vector<std::string> out;
+    if (n <= 0) return out;
+
+    if (H5Tis_variable_str(type) > 0)
+    {
+        H5Id mem = vlenStringType();
+        std::vector<char*> buf(static_cast<std::size_t>(n), nullptr);
+        if (H5Aread(a, mem, buf.data()) < 0) fail(file, std::string("cannot read attribute '") + name + "'");
+        for (char* s : buf) out.emplace_back(s ? s : "");
+        H5Id space(H5Aget_space(a), H5Sclose);
+        H5Dvlen_reclaim(mem, space, H5P_DEFAULT, buf.data());
+    }
+    else
+    {
+        const std::size_t len = H5Tget_size(type);
+        H5Id mem(H5Tcopy(H5T_C_S1), H5Tclose);
+        H5Tset_size(mem, len);
+        H5Tset_strpad(mem, H5T_STR_NULLPAD);
+        std::vector<char> buf(len * static_cast<std::size_t>(n), '\0');
+        if (H5Aread(a, mem, buf.data()) < 0) fail(file, std::string("cannot read attribute '") + name + "'");
+        for (hssize_t i = 0; i < n; ++i)
+        {
+            const char* s = buf.data() + static_cast<std::size_t>(i) * len;
+            out.emplace_back(s, strnlen(s, len));
+        }
+    }
+    return out;
+}
+
+template<class T>
+void readDataset(const std::filesystem::path& file, hid_t group, const char* name, std::size_t n, std::vector<T>& a)
+{
+    const std::string where = std::string("dataset /particles/") + name;
+    if (H5Lexists(group, name, H5P_DEFAULT) <= 0) fail(file, where + " missing");
+    H5Id ds(H5Dopen2(group, name, H5P_DEFAULT), H5Dclose);
+    if (!ds.valid()) fail(file, "cannot open " + where);
+
+    H5Id space(H5Dget_space(ds), H5Sclose);
+    const int rank = H5Sget_simple_extent_ndims(space);
+    hsize_t dim = 0;
+    if (rank != 1 || H5Sget_simple_extent_dims(space, &dim, nullptr) != 1)
+        fail(file, where + " must be one-dimensional");
+    if (dim != n)
+        fail(file, where + " has " + std::to_string(dim) + " values, expected nParticles = " + std::to_string(n));
+
+    H5Id type(H5Dget_type(ds), H5Tclose);
+    if (H5Tget_class(type) != H5Types<T>::cls)
+        fail(file, where + (H5Types<T>::cls == H5T_FLOAT ? " must hold floating point values"
+                                                          : " must hold integer values"));
+    a.assign(n, T{});
+    if (n > 0 && H5Dread(ds, H5Types<T>::mem(), H5S_ALL, H5S_ALL, H5P_DEFAULT, a.data()) < 0)
+        fail(file, "cannot read " + where);
+}
+
+} // namespace
+
+
+void writeState(const std::filesystem::path& file, const ParticleSet& p, const StateInfo& info)
+{
+    namespace fs = std::filesystem;
+    H5Quiet quiet;
+    fs::path tmp = file;
+    tmp += ".tmp";
+    try
+    {
+        writeFile(tmp, file, p, info);
+    }
+    catch (...)
+    {
+        std::error_code ec;
+        fs::remove(tmp, ec);
+        throw;
+    }
+    std::error_code ec;
+    fs::rename(tmp, file, ec);
+    if (ec)
+    {
+        std::error_code ec2;
+        fs::remove(tmp, ec2);
+        throw FatalError(file.string() + ": cannot rename '" + tmp.string() + "' to it: " + ec.message());
+    }
+}
+
+
+void readState(const std::filesystem::path& file, ParticleSet& p, StateInfo& info)
+{
+    namespace fs = std::filesystem;
+    H5Quiet quiet;
+    std::error_code ec;
+    if (!fs::is_regular_file(file, ec)) throw FatalError(file.string() + ": no such state file");
+    if (H5Fis_hdf5(file.c_str()) <= 0)
+    {
+        H5Eclear2(H5E_DEFAULT);
+        throw FatalError(file.string() + ": not an HDF5 file");
+    }
+    H5Id f(H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose);
+    if (!f.valid()) fail(file, "cannot open");
+
+    const auto format = readStringsAttr(file, f, "format");
+    const std::string tag = "twoPhaseSph particles ";
+    if (format.size() != 1 || format[0].rfind(tag, 0) != 0)
+        fail(file, "attribute 'format' is not '" + std::string(stateFileFormat) + "'");
+    if (format[0] != stateFileFormat)
+        fail(file, "format '" + format[0] + "' is not supported (this version reads '" + stateFileFormat + "')");
+
+    const std::int64_t nParticles = readScalarAttr<std::int64_t>(file, f, "nParticles");
+    if (nParticles < 0) fail(file, "attribute 'nParticles' is negative");
+    const auto n = static_cast<std::size_t>(nParticles);
+
+    StateInfo in;
+    in.time = readScalarAttr<double>(file, f, "time");
+    in.step = readScalarAttr<std::int64_t>(file, f, "step");
+    in.dt = readScalarAttr<double>(file, f, "dt");
+    in.dx = readScalarAttr<double>(file, f, "dx");
+    in.h = readScalarAttr<double>(file, f, "h");
+    in.phaseNames = readStringsAttr(file, f, "phaseNames");
+    in.groupNames = readStringsAttr(file, f, "groupNames");
+
+    if (H5Lexists(f, "particles", H5P_DEFAULT) <= 0) fail(file, "group /particles missing");
+    H5Id g(H5Gopen2(f, "particles", H5P_DEFAULT), H5Gclose);
+    if (!g.valid()) fail(file, "cannot open group /particles");
+
+    ParticleSet q;
+    q.forEachReal([&](const char* name, auto& a) { readDataset(file, g, name, n, a); });
+    q.forEachInt([&](const char* name, auto& a) { readDataset(file, g, name, n, a); });
+
+    for (std::size_t i = 0; i < n; ++i)
+        if (q.kind[i] > static_cast<std::uint8_t>(ParticleKind::body))
+            fail(file, "dataset /particles/kind: particle " + std::to_string(i) + " has kind "
+                           + std::to_string(q.kind[i]) + " (valid: 0 fluid, 1 wall, 2 body)");
+
+    p = std::move(q);
+    info = std::move(in);
+}
+
+} // namespace sph

@@ -1,0 +1,66 @@
+/*---------------------------------------------------------------------------*\
+  twoPhaseSph: StateFile
+
+  The particle state file <case>/<time>/particles.h5: what the solver writes
+  every write interval and restarts from, what seedParticles and
+  makeBoundaryParticles produce in 0/, and what the post-processing
+  utilities (sphToVTK, probeParticles) read.
+
+  HDF5 layout ("twoPhaseSph particles 1"); any HDF5 tool (h5dump, h5py) can
+  read or write it:
+
+    /                          root group, attributes:
+        format       string    "twoPhaseSph particles 1"
+        nParticles   int64     number of particles N
+        time         float64   simulated time [s]
+        step         int64     time step index
+        dt           float64   last time step [s]
+        dx           float64   particle spacing [m]
+        h            float64   smoothing length [m]
+        phaseNames   string[]  phase index -> name (variable-length UTF-8
+                               strings; may be empty)
+        groupNames   string[]  wall/body group index -> name (may be empty)
+    /particles                 group, one 1-D dataset of length N per field
+                               (see ParticleSet.H for their meaning):
+        x y u v rho p ax ay drho m nx ny wx wy   float64
+        phase layer group                        int32
+        kind                                     uint8 (0 fluid, 1 wall, 2 body)
+        id                                       int64
+
+  Example (h5py):
+      f = h5py.File("0/particles.h5"); x = f["particles/x"][:]
+      names = list(f.attrs["phaseNames"])
+
+  Datasets are stored contiguous and uncompressed (fast, bitwise exact).
+  Writing is atomic: the file is written to "<file>.tmp" and renamed over
+  <file>, so a killed run never leaves a torn state file.
+
+  Reading converts stored numeric types to the native ones (files written by
+  h5py with other integer widths are accepted); strings may be variable- or
+  fixed-length. Every problem (missing file, not HDF5, wrong format,
+  missing dataset or attribute, wrong length) is a FatalError that names the
+  file and the offending dataset or attribute.
+
+  On file systems without POSIX locks (some NFS/Lustre mounts) HDF5 may
+  refuse to open files; set HDF5_USE_FILE_LOCKING=FALSE in the environment.
+\*---------------------------------------------------------------------------*/
+#pragma once
+
+#include "ParticleSet.H"
+
+#include <filesystem>
+
+namespace sph
+{
+
+//- Format tag written to the "format" root attribute
+inline constexpr const char* stateFileFormat = "twoPhaseSph particles 1";
+
+//- Write particles and state atomically to file (parent directory must exist)
+void writeState(const std::filesystem::path& file, const ParticleSet& p, const StateInfo& info);
+
+//- Read a state file; p and info are replaced. FatalError naming the file
+//  (and the dataset or attribute) on any problem.
+void readState(const std::filesystem::path& file, ParticleSet& p, StateInfo& info);
+
+} // namespace sph

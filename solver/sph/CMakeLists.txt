@@ -1,0 +1,15 @@
+# sph::sph: particles physics, boundary treatments, integration, function objects
+file(GLOB_RECURSE SPH_SPH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.C)
+add_library(sph_sph ${SPH_SPH_SOURCES})
+add_library(sph::sph ALIAS sph_sph)
+# one folder per model family; headers are included by file name
+file(GLOB SPH_SPH_DIRS LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/*)
+set(SPH_SPH_INCLUDE_DIRS ${CMAKE_CURRENT_SOURCE_DIR})
+foreach(dir ${SPH_SPH_DIRS})
+  if(IS_DIRECTORY ${dir})
+    list(APPEND SPH_SPH_INCLUDE_DIRS ${dir})
+  endif()
+endforeach()
+target_include_directories(sph_sph PUBLIC ${SPH_SPH_INCLUDE_DIRS})
+target_link_libraries(sph_sph PUBLIC sph::io sph::core Eigen3::Eigen OpenMP::OpenMP_CXX PRIVATE Gmsh::Gmsh)
+sph_target_defaults(sph_sph)

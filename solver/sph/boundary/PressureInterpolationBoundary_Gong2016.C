@@ -1,0 +1,153 @@
+#include "PressureInterpolationBoundary_Gong2016.H"
+
+#include "Error.H"
+
+#include <algorithm>
+#include <cmath>
+#include <unordered_map>
+
+namespace sph
+{
+
+void PressureInterpolationBoundary_Gong2016::init(SolverData& d)
+{
+    const auto& P = d.p;
+    const double h = d.schemes.h;
+    segLength_ = d.schemes.dx;
+    distance_ = d.schemes.projectionDistance * h;
+    const double rs = d.schemes.sensorRadius * h;
+
+    segmentIds_.clear();
+    wallIds_.clear();
+    std::int64_t maxId = 0;
+    for (std::size_t i = 0; i < P.size(); ++i)
+    {
+        maxId = std::max(maxId, P.id[i]);
+        if (P.kind[i] == 0) continue;
+        wallIds_.push_back(P.id[i]);
+        if (P.layer[i] == 0) segmentIds_.push_back(P.id[i]);
+        const double nn = std::hypot(P.nx[i], P.ny[i]);
+        if (std::abs(nn - 1.0) > 1e-6)
+            throw FatalError("pressureInterpolation boundary: wall particle id " + std::to_string(P.id[i])
+                             + " has no unit normal (|n| = " + std::to_string(nn)
+                             + "); make the wall particles with makeBoundaryParticles");
+    }
+    std::sort(wallIds_.begin(), wallIds_.end());
+    std::sort(segmentIds_.begin(), segmentIds_.end());
+    if (!wallIds_.empty() && segmentIds_.empty())
+        throw FatalError("pressureInterpolation boundary: no wall particle of layer 0 found");
+
+    // Sensor lists (static: walls move rigidly per group)
+    std::unordered_map<std::int64_t, std::size_t> at;
+    for (std::size_t i = 0; i < P.size(); ++i) at[P.id[i]] = i;
+    sensorStart_.assign(static_cast<std::size_t>(maxId) + 2, 0);
+    std::vector<std::vector<std::uint32_t>> lists(static_cast<std::size_t>(maxId) + 1);
+    // bucket segments by group for speed
+    for (std::int64_t wid : wallIds_)
+    {
+        const std::size_t b = at[wid];
+        auto& L = lists[static_cast<std::size_t>(wid)];
+        for (std::size_t s = 0; s < segmentIds_.size(); ++s)
+        {
+            const std::size_t j = at[segmentIds_[s]];
+            if (P.group[j] != P.group[b]) continue;
+            if (std::hypot(P.wx[j] - P.wx[b], P.wy[j] - P.wy[b]) <= rs + 1e-9 * rs)
+                L.push_back(static_cast<std::uint32_t>(s));
+        }
+    }
+    sensorSegments_.clear();
+    for (std::size_t id = 0; id < lists.size(); ++id)
+    {
+        sensorStart_[id] = static_cast<std::uint32_t>(sensorSegments_.size());
+        sensorSegments_.insert(sensorSegments_.end(), lists[id].begin(), lists[id].end());
+    }
+    sensorStart_[lists.size()] = static_cast<std::uint32_t>(sensorSegments_.size());
+    segP_.assign(segmentIds_.size(), 0.0);
+    segRho_.assign(segmentIds_.size(), 0.0);
+    segCount_.assign(segmentIds_.size(), 0);
+}
+
+void PressureInterpolationBoundary_Gong2016::updateWalls(SolverData& d)
+{
+    auto& P = d.p;
+    const double half = 0.5 * segLength_;
+    const double dist = distance_;
+    const double reach = std::hypot(dist, half);
+    const double* x = P.x.data(); const double* y = P.y.data();
+    const double* rho = d.rhon.data(); const double* p = P.p.data();
+    const std::uint8_t* kind = P.kind.data();
+    const auto& idx = d.indexOfId;
+    const std::size_t nSeg = segmentIds_.size();
+
+    // 1-2: projected pressures per segment (gather per segment)
+    #pragma omp parallel for schedule(static)
+    for (std::size_t s = 0; s < nSeg; ++s)
+    {
+        const std::size_t i = static_cast<std::size_t>(idx[segmentIds_[s]]);
+        const double fx = P.wx[i], fy = P.wy[i], nx = P.nx[i], ny = P.ny[i];
+        const double tx = -ny, ty = nx;
+        const Vector2& aw = d.groupAccel[P.group[i]];
+        const double gx = d.g[0] - aw[0], gy = d.g[1] - aw[1];
+        const double cx = fx + 0.5 * dist * nx, cy = fy + 0.5 * dist * ny;
+        double sp = 0, sr = 0;
+        std::uint32_t cnt = 0;
+        d.cells.forEachRangeInBox(cx, cy, reach, [&](std::size_t b0, std::size_t b1) {
+            for (std::size_t a = b0; a < b1; ++a)
+            {
+                if (kind[a] != 0) continue;
+                const double rx = x[a] - fx, ry = y[a] - fy;
+                const double dn = rx * nx + ry * ny;
+                if (dn < 0.0 || dn > dist) continue;
+                const double dt = rx * tx + ry * ty;
+                if (std::abs(dt) > half) continue;
+                // projection point fx + dt t; r_proj - r_a = -dn n
+                sp += p[a] + rho[a] * (-dn) * (gx * nx + gy * ny);
+                sr += rho[a];
+                ++cnt;
+            }
+        });
+        segCount_[s] = cnt;
+        segP_[s] = cnt ? sp / cnt : 0.0;
+        segRho_[s] = cnt ? sr / cnt : 0.0;
+    }
+
+    // 3-5: eq. (15) per wall particle (uniform dS_i = dx cancels)
+    const auto& phases = d.phases.phases();
+    const bool extrap = d.schemes.layerExtrapolation;
+    const std::size_t nw = wallIds_.size();
+    #pragma omp parallel for schedule(static)
+    for (std::size_t w = 0; w < nw; ++w)
+    {
+        const std::int64_t id = wallIds_[w];
+        const std::size_t b = static_cast<std::size_t>(idx[id]);
+        const Phase& ph = phases[P.phase[b]];
+        double sp = 0, sr = 0;
+        int ns = 0;
+        for (std::uint32_t q = sensorStart_[id]; q < sensorStart_[id + 1]; ++q)
+        {
+            const std::uint32_t s = sensorSegments_[q];
+            if (!segCount_[s]) continue;
+            sp += segP_[s];
+            sr += segRho_[s];
+            ++ns;
+        }
+        double pb = ph.chi;
+        if (ns)
+        {
+            pb = sp / ns;
+            if (extrap)
+            {
+                const Vector2& aw = d.groupAccel[P.group[b]];
+                const double gx = d.g[0] - aw[0], gy = d.g[1] - aw[1];
+                pb += (sr / ns) * (gx * (x[b] - P.wx[b]) + gy * (y[b] - P.wy[b]));
+            }
+        }
+        P.p[b] = pb;
+        const double r = ns ? ph.density(pb) : ph.rho0;
+        d.rhon[b] = r;
+        P.rho[b] = r;
+        d.c[b] = ph.soundSpeed(r);
+    }
+}
+
+} // namespace sph

@@ -1,0 +1,67 @@
+/*---------------------------------------------------------------------------*\
+  twoPhaseSph: PressureInterpolationBoundary_Gong2016
+
+  The improved dynamic boundary of Gong et al. (2016), their Fig. 1 and
+  eq. (15). Wall particles keep their positions (or prescribed motion) like
+  dynamic-boundary particles, but their pressure is interpolated from the
+  fluid next to the wall instead of coming from their own continuity
+  equation:
+
+  1. The wall surface (the gmsh curve) is divided into segments dS_i, time-
+     independent: one per first-layer wall particle, centred on its foot
+     point, of length dx along the wall (the paper: "characteristic length
+     proportional to the smoothing length"; dx = h / hByDx).
+  2. Every fluid particle a within the projection distance d (default 3h,
+     the paper's value) of the wall, measured along the segment's normal, and
+     whose foot falls inside segment i, is projected onto it; the projected
+     pressure adds the hydrostatic part, P_proj = P_a + rho_a g_eff.(r_proj
+     - r_a), with g_eff = g - a_wall for accelerating walls.
+     P_i is the arithmetic mean of the projected pressures in segment i.
+  3. Eq. (15): P_B = sum_i P_i dS_i / sum_i dS_i over the segments of the
+     sensor S_sensor of wall particle B that hold at least one projected
+     point: the segments of the same wall patch whose centres lie within
+     sensorRadius (default 2h) of B's foot point.
+  4. Resolved ambiguity (several wall layers): the paper gives the pressure
+     "at the boundary". A particle of layer k lies (k + 1/2) dx inside the
+     wall, so with `layerExtrapolation on` (default) we continue the
+     hydrostatic profile into the wall, P_B += rhobar g_eff.(r_B - r_foot),
+     rhobar the mean density of the projected particles. Without it a still
+     water column sinks by a fraction of dx until the wall pressures rise.
+  5. The wall particle's density follows from P_B through the EOS of the
+     wall particle's phase (a two-phase case gives each phase its own).
+  A wall particle with no fluid in its sensor gets P = chi and rho = rho0.
+
+  Reference: K. Gong, S. Shao, H. Liu, B. Wang, S.-K. Tan (2016), Two-phase
+  SPH simulation of fluid-structure interactions, J. Fluids Struct. 65,
+  155-179, section "Improved Solid Boundary Treatment", eq. (15).
+\*---------------------------------------------------------------------------*/
+#pragma once
+
+#include "BoundaryTreatment.H"
+
+#include <cstdint>
+#include <vector>
+
+namespace sph
+{
+
+class PressureInterpolationBoundary_Gong2016 : public BoundaryTreatment
+{
+    std::vector<std::int64_t> segmentIds_;        //!< id of the layer-0 particle of each segment
+    std::vector<std::uint32_t> sensorStart_;      //!< CSR over wall particle ids
+    std::vector<std::uint32_t> sensorSegments_;
+    std::vector<double> segP_, segRho_;
+    std::vector<std::uint32_t> segCount_;
+    std::vector<std::int64_t> wallIds_;           //!< ids of all wall particles
+    double segLength_ = 0.0, distance_ = 0.0;
+
+public:
+    std::string name() const override { return "pressureInterpolation"; }
+    void init(SolverData& d) override;
+    void updateWalls(SolverData& d) override;
+    bool wallsIntegrateDensity() const override { return false; }
+
+    std::size_t nSegments() const { return segmentIds_.size(); }
+};
+
+} // namespace sph

@@ -1,0 +1,116 @@
+/*---------------------------------------------------------------------------*\
+  twoPhaseSph: WcsphForces_ColagrossiLandrini2003
+
+  The pair loop of the weakly compressible model of Gong et al. (2016),
+  after Colagrossi & Landrini (2003), gather formulation (each particle a
+  writes only its own rates):
+
+  continuity, eq. (3):   drho_a/dt = rho_a sum_b (m_b/rho_b) u_ab . grad_a W_ab
+  momentum, eq. (10):    du_a/dt = - sum_b m_b [ (P_a + P_b)/(rho_a rho_b)
+                                                 + Pi_ab ] grad_a W_ab + g
+  artificial viscosity, eqs. (7)-(8):
+                         Pi_ab = -alpha cbar_ab mu_ab / rhobar_ab  if u_ab.r_ab < 0
+                         mu_ab = h (k_a + k_b)/2 u_ab.r_ab / (r_ab^2 + eta^2)
+  XSPH (Monaghan 1994):  du_a^XSPH = eps sum_b (m_b / rhobar_ab) (u_b - u_a) W_ab
+                         over fluid neighbours (walls excluded: XSPH smooths
+                         the fluid velocity, it is not a wall friction).
+
+  Fluid particles get all three; wall particles of the dynamic boundary
+  (Gomez-Gesteira & Dalrymple 2004) get the continuity rate only. The kernel
+  and the optional terms are template parameters: no branch on a model
+  choice inside the loop.
+
+  Resolved ambiguities:
+  - the velocities and densities in the rates are those predicted at level n
+    (u^n = u^{n-1/2} + dt^{n-1}/2 a^{n-1}), which makes eqs. (11)-(13) the
+    usual kick-drift-kick leapfrog for a varying step;
+  - eta^2 = eta h^2 with eta = 0.01 (Monaghan's usual choice).
+\*---------------------------------------------------------------------------*/
+#pragma once
+
+#include "SolverData.H"
+
+#include <cmath>
+
+namespace sph
+{
+
+template<class Kernel, bool WithXsph, bool DynamicWalls>
+void computeRates(SolverData& d, const Kernel& K)
+{
+    auto& P = d.p;
+    const std::size_t n = P.size();
+    const double h = K.h;
+    const double sup2 = 4.0 * h * h;
+    const double eta2 = d.schemes.eta * h * h;
+    const double alpha = d.schemes.alpha;
+    const double eps = d.schemes.xsphEpsilon;
+    const double gx = d.g[0], gy = d.g[1];
+
+    const double* x = P.x.data(); const double* y = P.y.data();
+    const double* u = d.un.data(); const double* v = d.vn.data();
+    const double* rho = d.rhon.data(); const double* p = P.p.data();
+    const double* m = P.m.data(); const double* c = d.c.data(); const double* kk = d.k.data();
+    const std::uint8_t* kind = P.kind.data();
+    double* ax = P.ax.data(); double* ay = P.ay.data(); double* drho = P.drho.data();
+    double* xu = d.xu.data(); double* xv = d.xv.data();
+
+    #pragma omp parallel for schedule(static)
+    for (std::size_t a = 0; a < n; ++a)
+    {
+        const bool fluid = kind[a] == 0;
+        if (!fluid && !DynamicWalls) { ax[a] = ay[a] = drho[a] = 0.0; continue; }
+
+        const double xa = x[a], ya = y[a], ua = u[a], va = v[a];
+        const double ra = rho[a], pa = p[a], ca = c[a], ka = kk[a];
+        double sdrho = 0, sax = 0, say = 0, sxu = 0, sxv = 0;
+
+        d.cells.forEachNeighbourRange(xa, ya, [&](std::size_t b0, std::size_t b1) {
+            for (std::size_t b = b0; b < b1; ++b)
+            {
+                const double rx = xa - x[b], ry = ya - y[b];
+                const double r2 = rx * rx + ry * ry;
+                if (r2 >= sup2 || b == a) continue;
+                const double r = std::sqrt(r2);
+                const double F = K.F(r);
+                const double uabx = ua - u[b], uaby = va - v[b];
+                const double urdot = uabx * rx + uaby * ry;    // u_ab . r_ab
+                const double mb = m[b], rb = rho[b];
+                // continuity: (m_b/rho_b) u_ab . grad W, grad W = F r_ab
+                sdrho += mb / rb * F * urdot;
+                if (!fluid) continue;
+                double term = (pa + p[b]) / (ra * rb);
+                if (urdot < 0.0)
+                {
+                    const double mu = h * 0.5 * (ka + kk[b]) * urdot / (r2 + eta2);
+                    term += -alpha * 0.5 * (ca + c[b]) * mu / (0.5 * (ra + rb));
+                }
+                const double f = mb * term * F;
+                sax -= f * rx;
+                say -= f * ry;
+                if constexpr (WithXsph)
+                {
+                    if (kind[b] == 0)
+                    {
+                        const double w = mb / (0.5 * (ra + rb)) * K.W(r);
+                        sxu -= w * uabx;
+                        sxv -= w * uaby;
+                    }
+                }
+            }
+        });
+        drho[a] = ra * sdrho;
+        if (fluid)
+        {
+            ax[a] = sax + gx;
+            ay[a] = say + gy;
+            if constexpr (WithXsph) { xu[a] = eps * sxu; xv[a] = eps * sxv; }
+        }
+        else
+        {
+            ax[a] = ay[a] = 0.0;
+        }
+    }
+}
+
+} // namespace sph

@@ -1,0 +1,54 @@
+#include "Energy.H"
+
+namespace sph
+{
+
+Energy::Energy(const std::string& name, const Dictionary& dict, const SolverData& d, const SampleOutput& out)
+:   FunctionObjectBase(name, dict, out, {})
+{
+    std::vector<std::string> phaseNames = d.phases.names();
+    if (phaseNames.empty()) phaseNames = d.info.phaseNames;
+    std::vector<std::string> cols = {"kinetic", "potential", "total"};
+    if (phaseNames.size() > 1)
+    {
+        nPhases_ = phaseNames.size();
+        for (const auto& n : phaseNames)
+            for (const char* c : {"kinetic_", "potential_", "total_"}) cols.push_back(c + n);
+    }
+    values_.assign(cols.size(), 0.0);
+    table_ = &addTable("energy.dat",
+                       {"Energy of the fluid particles per unit depth [J/m]: kinetic sum 1/2 m |u|^2, "
+                        "potential sum m (-g).r (zero at the origin), total = kinetic + potential"},
+                       cols);
+}
+
+
+void Energy::sample(const SolverData& d)
+{
+    const ParticleSet& p = d.p;
+    const double gx = d.g[0], gy = d.g[1];
+    std::vector<double> ek(nPhases_ + 1, 0.0), ep(nPhases_ + 1, 0.0);
+    for (std::size_t i = 0; i < p.size(); ++i)
+    {
+        if (!p.isFluid(i)) continue;
+        const double k = 0.5 * p.m[i] * (p.u[i] * p.u[i] + p.v[i] * p.v[i]);
+        const double e = -p.m[i] * (gx * p.x[i] + gy * p.y[i]);
+        ek[0] += k;
+        ep[0] += e;
+        const auto ph = static_cast<std::size_t>(p.phase[i]);
+        if (nPhases_ > 0 && p.phase[i] >= 0 && ph < nPhases_)
+        {
+            ek[ph + 1] += k;
+            ep[ph + 1] += e;
+        }
+    }
+    for (std::size_t j = 0; j <= nPhases_; ++j)
+    {
+        values_[3 * j] = ek[j];
+        values_[3 * j + 1] = ep[j];
+        values_[3 * j + 2] = ek[j] + ep[j];
+    }
+    table_->writeRow(d.info.time, values_);
+}
+
+} // namespace sph

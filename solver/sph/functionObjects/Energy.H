@@ -1,0 +1,55 @@
+/*---------------------------------------------------------------------------*\
+  twoPhaseSph: Energy
+
+  Mechanical energy of the fluid particles (a conservation check: with
+  alpha = 0 and no walls the total is constant up to the time integration
+  error; artificial viscosity and walls dissipate it):
+
+      kinetic   E_k = sum_b 1/2 m_b |u_b|^2
+      potential E_p = sum_b m_b (-g) . r_b     (zero at the origin)
+      total     E   = E_k + E_p
+
+  per unit depth [J/m] (2D masses are per unit depth). u_b is the stored
+  leapfrog velocity u^{n-1/2}. Wall and body particles are not included.
+
+      energy
+      {
+          type            energy;
+          executeControl  timeStep;
+          executeInterval 10;
+      }
+
+  Output postProcessing/<name>/<startTime>/energy.dat with the columns
+  kinetic potential total (all phases), and for a case with more than one
+  phase also kinetic_<phase> potential_<phase> total_<phase> per phase.
+\*---------------------------------------------------------------------------*/
+#pragma once
+
+#include "FunctionObjectBase.H"
+
+#include <string>
+#include <vector>
+
+namespace sph
+{
+
+class Energy : public FunctionObjectBase
+{
+public:
+    static constexpr const char* typeName = "energy";
+
+    Energy(const std::string& name, const Dictionary& dict, const SolverData& d, const SampleOutput& out);
+
+    //- Values of the last sample, in the order of the columns
+    const std::vector<double>& lastValues() const { return values_; }
+
+protected:
+    void sample(const SolverData& d) override;
+
+private:
+    std::size_t nPhases_ = 0;   //!< phases with their own columns (0 for one phase)
+    SampleTable* table_ = nullptr;
+    std::vector<double> values_;
+};
+
+} // namespace sph

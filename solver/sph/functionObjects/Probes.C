@@ -1,0 +1,251 @@
+#include "Probes.H"
+
+#include "Error.H"
+#include "Log.H"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace sph
+{
+namespace
+{
+
+constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+
+std::string pointText(const Vector2& r)
+{
+    std::string s = "(";
+    s += formatNumber(r[0]);
+    s += ' ';
+    s += formatNumber(r[1]);
+    s += ')';
+    return s;
+}
+
+//- The liquid: the phase with the largest rho0 (0 if there are no phases)
+int liquidPhase(const PhaseProperties& phases)
+{
+    int best = 0;
+    for (std::size_t i = 1; i < phases.size(); ++i)
+        if (phases[i].rho0 > phases[static_cast<std::size_t>(best)].rho0) best = static_cast<int>(i);
+    return best;
+}
+
+bool isSurfaceParticle(const ParticleSet& p, std::size_t i)
+{
+    return !p.isFluid(i) && p.layer[i] == 0 && p.nx[i] * p.nx[i] + p.ny[i] * p.ny[i] > 0.25;
+}
+
+} // namespace
+
+
+const std::vector<std::string>& Probes::fieldNames()
+{
+    static const std::vector<std::string> n = {"p", "rho", "U", "u", "phase"};
+    return n;
+}
+
+
+Probes::Probes(const std::string& name, const Dictionary& dict, const SolverData& d, const SampleOutput& out)
+:   FunctionObjectBase(name, dict, out, {"fields", "probeLocations", "wallProbes"})
+{
+    locations_ = dict.get<std::vector<Vector2>>("probeLocations");
+    if (locations_.empty()) dict.fatal("probeLocations", "give at least one location, e.g. ((0.5 0.1))");
+    for (const auto& r : locations_)
+        if (!std::isfinite(r[0]) || !std::isfinite(r[1])) dict.fatal("probeLocations", "locations must be finite");
+
+    const auto names = dict.get<std::vector<std::string>>("fields");
+    if (names.empty()) dict.fatal("fields", "give at least one field, e.g. (p)");
+    for (const auto& f : names)
+    {
+        Field fld{f, Kind::p, -1, nullptr};
+        if (f == "p") fld.kind = Kind::p;
+        else if (f == "rho") fld.kind = Kind::rho;
+        else if (f == "U" || f == "u") fld.kind = Kind::U;
+        else if (f == "phase") { fld.kind = Kind::alpha; fld.phase = liquidPhase(d.phases); }
+        else if (f.rfind("alpha.", 0) == 0 && d.phases.size() > 0)
+        {
+            fld.kind = Kind::alpha;
+            const std::string ph = f.substr(6);
+            const auto pn = d.phases.names();
+            const auto it = std::find(pn.begin(), pn.end(), ph);
+            if (it == pn.end())
+            {
+                std::string list;
+                for (const auto& n : pn) list += " alpha." + n;
+                dict.fatal("fields", "unknown field '" + f + "'; phase fractions of this case:" + list);
+            }
+            fld.phase = static_cast<int>(it - pn.begin());
+        }
+        else
+        {
+            std::string valid;
+            for (const auto& n : fieldNames()) valid += " " + n;
+            for (const auto& n : d.phases.names()) valid += " alpha." + n;
+            dict.fatal("fields", "unknown field '" + f + "'; valid fields:" + valid);
+        }
+        for (const auto& other : fields_)
+            if (other.name == f) dict.fatal("fields", "field '" + f + "' given twice");
+        fields_.push_back(fld);
+    }
+
+    anchors_.assign(locations_.size(), Anchor{});
+    if (dict.getOrDefault<bool>("wallProbes", false)) attachToWalls(d, dict);
+
+    std::vector<std::string> header;
+    for (std::size_t i = 0; i < locations_.size(); ++i)
+    {
+        std::string l = "Probe " + std::to_string(i) + " " + pointText(locations_[i]);
+        if (isWallProbe(i)) l += " wall probe (p includes wall particles of layer 0; moves with the wall)";
+        header.push_back(l);
+    }
+    for (auto& f : fields_)
+    {
+        std::vector<std::string> cols;
+        for (std::size_t i = 0; i < locations_.size(); ++i)
+        {
+            if (f.kind == Kind::U)
+            {
+                cols.push_back(std::to_string(i) + "_x");
+                cols.push_back(std::to_string(i) + "_y");
+            }
+            else
+                cols.push_back(std::to_string(i));
+        }
+        f.table = &addTable(f.name, header, cols);
+        values_.emplace_back(cols.size(), nan);
+    }
+}
+
+
+void Probes::attachToWalls(const SolverData& d, const Dictionary& dict)
+{
+    const ParticleSet& p = d.p;
+    const double dx = SamplingScales::of(d).dx;
+    std::size_t nSurface = 0;
+    for (std::size_t i = 0; i < p.size(); ++i) nSurface += isSurfaceParticle(p, i) ? 1 : 0;
+    if (nSurface == 0)
+    {
+        warning(dict.file() + ":" + std::to_string(dict.lineOf("wallProbes")) + ": " + dict.path()
+                + "/wallProbes: the case has no wall particles of layer 0 with normals; all probes are "
+                  "fluid probes");
+        return;
+    }
+    for (std::size_t a = 0; a < locations_.size(); ++a)
+    {
+        const Vector2 r = locations_[a];
+        double best = std::numeric_limits<double>::max();
+        std::size_t ib = 0;
+        for (std::size_t i = 0; i < p.size(); ++i)
+        {
+            if (!isSurfaceParticle(p, i)) continue;
+            const double ddx = r[0] - p.wx[i], ddy = r[1] - p.wy[i];
+            const double d2 = ddx * ddx + ddy * ddy;
+            if (d2 < best) { best = d2; ib = i; }
+        }
+        const double nl = std::hypot(p.nx[ib], p.ny[ib]);
+        const double nx = p.nx[ib] / nl, ny = p.ny[ib] / nl;
+        const double ddx = r[0] - p.wx[ib], ddy = r[1] - p.wy[ib];
+        const double normal = ddx * nx + ddy * ny, along = -ddx * ny + ddy * nx;
+        if (std::abs(normal) > 0.5 * dx || std::abs(along) > dx) continue;
+
+        // attach to particle ib: offsets from its position in its (t, n) frame
+        const double rx = r[0] - p.x[ib], ry = r[1] - p.y[ib];
+        anchors_[a] = Anchor{p.id[ib], -rx * ny + ry * nx, rx * nx + ry * ny};
+        const std::string group = p.group[ib] >= 0 && static_cast<std::size_t>(p.group[ib]) < d.info.groupNames.size()
+                                ? " '" + d.info.groupNames[static_cast<std::size_t>(p.group[ib])] + "'" : "";
+        Info << "probes " << name() << ": probe " << a << " " << pointText(r) << " is a wall probe"
+             << (group.empty() ? "" : " on" + group) << " (" << formatNumber(std::abs(normal) / dx) << " dx from the surface)\n";
+    }
+}
+
+
+void Probes::moveWithWalls(const SolverData& d)
+{
+    const ParticleSet& p = d.p;
+    bool any = false;
+    for (const auto& a : anchors_) any = any || a.id >= 0;
+    if (!any) return;
+    for (std::size_t i = 0; i < p.size(); ++i)
+    {
+        if (p.isFluid(i)) continue;
+        for (std::size_t a = 0; a < anchors_.size(); ++a)
+        {
+            if (anchors_[a].id != p.id[i]) continue;
+            const double nl = std::hypot(p.nx[i], p.ny[i]);
+            if (!(nl > 0.5)) continue;
+            const double nx = p.nx[i] / nl, ny = p.ny[i] / nl;
+            const double s = anchors_[a].s, q = anchors_[a].q;
+            locations_[a] = {p.x[i] - s * ny + q * nx, p.y[i] + s * nx + q * ny};
+        }
+    }
+}
+
+
+void Probes::sample(const SolverData& d)
+{
+    const ParticleSet& p = d.p;
+    const SamplingScales sc = SamplingScales::of(d);
+    moveWithWalls(d);
+
+    bool anyWall = false;
+    for (std::size_t a = 0; a < anchors_.size(); ++a) anyWall = anyWall || isWallProbe(a);
+    fluid_.build(p, sc.support, sc.dx * sc.dx, [&p](std::size_t i) { return p.isFluid(i); });
+    if (anyWall)
+        wall_.build(p, sc.support, sc.dx * sc.dx,
+                    [&p](std::size_t i) { return !p.isFluid(i) && p.layer[i] == 0; });
+
+    const std::size_t nPhases = std::max<std::size_t>(d.phases.size(), 1);
+    std::vector<double> alpha(nPhases);
+
+    withKernel(sc.kernel, sc.h, [&](const auto& kernel) {
+        for (std::size_t a = 0; a < locations_.size(); ++a)
+        {
+            const double xa = locations_[a][0], ya = locations_[a][1];
+            double sw = 0, sp = 0, srho = 0, su = 0, sv = 0;
+            std::fill(alpha.begin(), alpha.end(), 0.0);
+            fluid_.forEachWithin(xa, ya, [&](std::size_t k, double r) {
+                const double w = kernel.W(r) * fluid_.volume()[k];
+                const std::size_t i = fluid_.index()[k];
+                sw += w;
+                sp += w * p.p[i];
+                srho += w * p.rho[i];
+                su += w * p.u[i];
+                sv += w * p.v[i];
+                const auto ph = static_cast<std::size_t>(p.phase[i]);
+                if (ph < nPhases) alpha[ph] += w;
+            });
+            double swp = sw, spw = sp;
+            if (isWallProbe(a) && sw > 0.0)
+                wall_.forEachWithin(xa, ya, [&](std::size_t k, double r) {
+                    const double w = kernel.W(r) * wall_.volume()[k];
+                    swp += w;
+                    spw += w * p.p[wall_.index()[k]];
+                });
+
+            const bool wet = sw > 0.0;
+            for (std::size_t f = 0; f < fields_.size(); ++f)
+            {
+                auto& v = values_[f];
+                switch (fields_[f].kind)
+                {
+                    case Kind::p: v[a] = wet ? spw / swp : nan; break;
+                    case Kind::rho: v[a] = wet ? srho / sw : nan; break;
+                    case Kind::U:
+                        v[2 * a] = wet ? su / sw : nan;
+                        v[2 * a + 1] = wet ? sv / sw : nan;
+                        break;
+                    case Kind::alpha:
+                        v[a] = wet ? alpha[static_cast<std::size_t>(fields_[f].phase)] / sw : nan;
+                        break;
+                }
+            }
+        }
+    });
+
+    for (std::size_t f = 0; f < fields_.size(); ++f) fields_[f].table->writeRow(d.info.time, values_[f]);
+}
+
+} // namespace sph

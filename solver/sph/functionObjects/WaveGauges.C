@@ -1,0 +1,213 @@
+#include "WaveGauges.H"
+
+#include "Error.H"
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <cstdlib>
+#include <limits>
+
+namespace sph
+{
+namespace
+{
+
+//- Parse "((x ymin ymax) ...)" (an OpenFOAM list of triples, optional size
+//  prefix); FatalError through dict on anything else
+std::vector<std::array<double, 3>> readTriples(const Dictionary& dict, const std::string& key)
+{
+    const std::string text = dict.rawValue(key);
+    const char* s = text.c_str();
+    auto fail = [&](const std::string& what) {
+        dict.fatal(key, what + "; expected a list of (x ymin ymax) triples, e.g. ((0.05 0 1.2) (0.5 0 1.2)); found '"
+                        + text + "'");
+    };
+    auto skip = [&] { while (*s && std::isspace(static_cast<unsigned char>(*s))) ++s; };
+    auto number = [&] {
+        skip();
+        char* end = nullptr;
+        const double v = std::strtod(s, &end);
+        if (end == s) fail("expected a number");
+        s = end;
+        return v;
+    };
+    auto expect = [&](char c) {
+        skip();
+        if (*s != c) fail(std::string("expected '") + c + "'");
+        ++s;
+    };
+    skip();
+    long prefix = -1;
+    if (std::isdigit(static_cast<unsigned char>(*s)))
+    {
+        char* end = nullptr;
+        prefix = std::strtol(s, &end, 10);
+        s = end;
+    }
+    expect('(');
+    std::vector<std::array<double, 3>> out;
+    for (;;)
+    {
+        skip();
+        if (*s == ')') { ++s; break; }
+        expect('(');
+        std::array<double, 3> t{number(), number(), number()};
+        expect(')');
+        out.push_back(t);
+    }
+    skip();
+    if (*s) fail("unexpected text after the list");
+    if (prefix >= 0 && static_cast<std::size_t>(prefix) != out.size())
+        fail("the size prefix " + std::to_string(prefix) + " does not match the " + std::to_string(out.size())
+             + " entries");
+    return out;
+}
+
+int liquidPhase(const PhaseProperties& phases)
+{
+    if (phases.size() == 0) return -1;
+    int best = 0;
+    for (std::size_t i = 1; i < phases.size(); ++i)
+        if (phases[i].rho0 > phases[static_cast<std::size_t>(best)].rho0) best = static_cast<int>(i);
+    return best;
+}
+
+} // namespace
+
+
+WaveGauges::WaveGauges(const std::string& name, const Dictionary& dict, const SolverData& d, const SampleOutput& out)
+:   FunctionObjectBase(name, dict, out, {"gaugeLocations", "x", "yRange", "phase"})
+{
+    const bool locs = dict.found("gaugeLocations"), xs = dict.found("x");
+    if (locs == xs)
+        dict.fatal(locs ? "x" : "gaugeLocations",
+                   "give either 'gaugeLocations ((x ymin ymax) ...);' or 'x (x1 x2 ...);' (with optional "
+                   "'yRange (ymin ymax);')");
+    if (locs)
+    {
+        if (dict.found("yRange"))
+            dict.fatal("yRange", "only used with 'x'; gaugeLocations gives each gauge's range");
+        for (const auto& t : readTriples(dict, "gaugeLocations"))
+        {
+            if (!(t[2] > t[1])) dict.fatal("gaugeLocations", "ymax must be above ymin in each (x ymin ymax)");
+            gauges_.push_back(Gauge{t[0], t[1], t[2], false});
+        }
+    }
+    else
+    {
+        std::vector<double> x;
+        const std::string raw = dict.rawValue("x");
+        if (raw.find('(') == std::string::npos) x.push_back(dict.get<double>("x"));
+        else x = dict.get<std::vector<double>>("x");
+        const bool range = dict.found("yRange");
+        Vector2 yr{0, 0};
+        if (range)
+        {
+            yr = dict.get<Vector2>("yRange");
+            if (!(yr[1] > yr[0])) dict.fatal("yRange", "(ymin ymax) with ymax above ymin");
+        }
+        for (double xi : x) gauges_.push_back(Gauge{xi, yr[0], yr[1], !range});
+    }
+    if (gauges_.empty()) dict.fatal(locs ? "gaugeLocations" : "x", "give at least one gauge");
+    for (const auto& g : gauges_)
+        if (!std::isfinite(g.x) || !std::isfinite(g.ymin) || !std::isfinite(g.ymax))
+            dict.fatal(locs ? "gaugeLocations" : "x", "gauge positions must be finite");
+
+    phase_ = liquidPhase(d.phases);
+    if (dict.found("phase"))
+    {
+        if (d.phases.size() == 0) dict.fatal("phase", "the case has no phases");
+        phase_ = d.phases.index(dict.getChoice("phase", d.phases.names()));
+    }
+
+    std::vector<std::string> header, cols;
+    for (std::size_t i = 0; i < gauges_.size(); ++i)
+    {
+        const auto& g = gauges_[i];
+        std::string line = "Gauge " + std::to_string(i);
+        line += " x ";
+        line += formatNumber(g.x);
+        if (g.autoRange)
+            line += " y (particles' extent)";
+        else
+        {
+            line += " y (";
+            line += formatNumber(g.ymin);
+            line += ' ';
+            line += formatNumber(g.ymax);
+            line += ')';
+        }
+        header.push_back(line);
+        cols.push_back(std::to_string(i));
+    }
+    header.push_back("Free-surface elevation y [m] where the colour of "
+                     + (phase_ >= 0 && d.phases.size() > 0 ? "phase " + d.phases[static_cast<std::size_t>(phase_)].name
+                                                           : std::string("the fluid"))
+                     + " is 0.5");
+    table_ = &addTable("height", header, cols);
+    values_.assign(gauges_.size(), std::numeric_limits<double>::quiet_NaN());
+}
+
+
+void WaveGauges::sample(const SolverData& d)
+{
+    const ParticleSet& p = d.p;
+    const SamplingScales sc = SamplingScales::of(d);
+    const int ph = phase_;
+    search_.build(p, sc.support, sc.dx * sc.dx,
+                  [&p, ph](std::size_t i) { return p.isFluid(i) && (ph < 0 || p.phase[i] == ph); });
+
+    // vertical extent of all particles (for gauges without a range)
+    double ylo = 0.0, yhi = 0.0;
+    bool haveExtent = false;
+    for (const auto& g : gauges_)
+        if (g.autoRange && !haveExtent)
+        {
+            ylo = std::numeric_limits<double>::max();
+            yhi = -ylo;
+            for (std::size_t i = 0; i < p.size(); ++i)
+                if (std::isfinite(p.y[i])) { ylo = std::min(ylo, p.y[i]); yhi = std::max(yhi, p.y[i]); }
+            if (ylo > yhi) ylo = yhi = 0.0;
+            yhi += sc.support;
+            haveExtent = true;
+        }
+
+    const double dy = 0.25 * sc.dx;
+    withKernel(sc.kernel, sc.h, [&](const auto& kernel) {
+        auto colour = [&](double x, double y) {
+            double c = 0.0;
+            search_.forEachWithin(x, y, [&](std::size_t k, double r) { c += search_.volume()[k] * kernel.W(r); });
+            return c;
+        };
+        for (std::size_t gi = 0; gi < gauges_.size(); ++gi)
+        {
+            const auto& g = gauges_[gi];
+            const double y0 = g.autoRange ? ylo : g.ymin, y1 = g.autoRange ? yhi : g.ymax;
+            double yPrev = y1, cPrev = colour(g.x, y1);
+            double elevation = y0;                       // dry line
+            if (cPrev >= 0.5)
+                elevation = y1;                          // submerged to the top
+            else
+            {
+                const auto n = static_cast<long>(std::ceil((y1 - y0) / dy - 1e-9));
+                for (long k = 1; k <= n; ++k)
+                {
+                    const double y = std::max(y0, y1 - static_cast<double>(k) * dy);
+                    const double c = colour(g.x, y);
+                    if (c >= 0.5)
+                    {
+                        elevation = y + (0.5 - c) / (cPrev - c) * (yPrev - y);
+                        break;
+                    }
+                    yPrev = y;
+                    cPrev = c;
+                }
+            }
+            values_[gi] = elevation;
+        }
+    });
+    table_->writeRow(d.info.time, values_);
+}
+
+} // namespace sph

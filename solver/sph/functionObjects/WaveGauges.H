@@ -1,0 +1,80 @@
+/*---------------------------------------------------------------------------*\
+  twoPhaseSph: WaveGauges
+
+  Free-surface elevation at vertical lines (wave gauges), as OpenFOAM's
+  interfaceHeight: for the paper's sloshing (gauge 0.05 m from the left
+  wall, Faltinsen et al. 2000) and dam-break gauges (Zhou et al. 1999).
+
+  Method: along the vertical line x = x_g the kernel-summed colour of the
+  liquid,
+
+      C(y) = sum_b V_b W(|(x_g, y) - r_b|),   V_b = m_b / rho_b,
+
+  over the particles b of the gauge's phase, is about 1 inside the liquid
+  and 0 outside; it crosses 0.5 at the free surface (on a flat lattice
+  exactly at the surface, half a spacing above the top particle row). The
+  line is scanned from ymax downwards in steps of dx/4; the first sample
+  with C >= 0.5 and the sample above it bracket the surface, whose
+  elevation is then found by linear interpolation of C = 0.5 between them.
+  Accuracy: the bracketing is exact to dx/4, the interpolation reduces the
+  error to a small fraction of that on a smooth surface (unit tests: flat
+  surface within dx/4, sloped surface within dx/2). Splashes and droplets
+  above the surface are ignored as long as their colour stays below 0.5
+  (a single particle reaches about 0.27 with the cubic spline, h = 1.3 dx);
+  a detached sheet thicker than about one particle layer is taken as the
+  surface, as a real gauge would see it.
+
+  The elevation is absolute (the y coordinate of the surface [m]). A dry
+  line (C < 0.5 everywhere) gives ymin; a line submerged up to ymax gives
+  ymax. Without a y range the line spans the particles' vertical extent
+  (fluid, walls and bodies) plus the kernel support above it.
+
+      gauges
+      {
+          type            waveGauges;
+          gaugeLocations  ((0.05 0 1.05) (0.5 0 1.05));  // (x ymin ymax) [m]
+          // or:  x (0.05 0.5);  yRange (0 1.05);  (yRange optional)
+          phase           water;     // default: the liquid (largest rho0)
+      }
+
+  Output postProcessing/<name>/<startTime>/height, one column per gauge:
+
+      # Gauge 0 x 0.05 y (0 1.05)
+      # Time              0                 1
+\*---------------------------------------------------------------------------*/
+#pragma once
+
+#include "FunctionObjectBase.H"
+#include "ParticleSubsetSearch.H"
+
+#include <string>
+#include <vector>
+
+namespace sph
+{
+
+class WaveGauges : public FunctionObjectBase
+{
+public:
+    static constexpr const char* typeName = "waveGauges";
+
+    WaveGauges(const std::string& name, const Dictionary& dict, const SolverData& d, const SampleOutput& out);
+
+    struct Gauge { double x, ymin, ymax; bool autoRange; };
+    const std::vector<Gauge>& gauges() const { return gauges_; }
+
+    //- Elevations of the last sample, one per gauge
+    const std::vector<double>& lastValues() const { return values_; }
+
+protected:
+    void sample(const SolverData& d) override;
+
+private:
+    std::vector<Gauge> gauges_;
+    int phase_ = -1;            //!< phase of the colour function (-1: all fluid)
+    SampleTable* table_ = nullptr;
+    std::vector<double> values_;
+    ParticleSubsetSearch search_;
+};
+
+} // namespace sph

@@ -1,0 +1,149 @@
+#include "FluidSeeding.H"
+
+#include "Error.H"
+#include "CaseGeometry.H"
+#include "LatticeSeeder.H"
+#include "PolygonRegion.H"
+
+#include <cstdio>
+#include <optional>
+#include <ostream>
+
+namespace sph
+{
+
+namespace
+{
+
+struct Region
+{
+    std::string name, surface;
+    int phase = 0;
+    const Dictionary* dict = nullptr;
+    std::optional<PolygonRegion> polygon;
+    std::vector<Vector2> points;
+};
+
+} // namespace
+
+
+FluidSeedResult seedFluid(const Dictionary& seedDict, const std::filesystem::path& caseDir,
+                          const PhaseProperties& phases, const Vector2& gravity, double dx, bool verbose)
+{
+    seedDict.checkKeys({"geometry", "regions", "hydrostatic", "latticeOrigin"});
+    const bool hydrostatic = seedDict.getOrDefault<bool>("hydrostatic", true);
+    const std::optional<Vector2> defaultOrigin =
+        seedDict.found("latticeOrigin") ? std::optional<Vector2>(seedDict.get<Vector2>("latticeOrigin")) : std::nullopt;
+    const Dictionary& regionsDict = seedDict.subDict("regions");
+    const std::vector<std::string> names = regionsDict.keys();
+    if (names.empty()) regionsDict.fatal("", "no regions: give one sub-dictionary per region, e.g. water { surface water; phase water; }");
+
+    const GmshGeometry geometry = readCaseGeometry(seedDict, caseDir, dx, verbose);
+
+    // 1. lattice points of every region
+    std::vector<Region> regions;
+    for (const auto& name : names)
+    {
+        if (!regionsDict.isDict(name))
+            regionsDict.fatal(name, "expected a region sub-dictionary { surface ...; phase ...; }");
+        const Dictionary& rd = regionsDict.subDict(name);
+        rd.checkKeys({"surface", "phase", "freeSurface", "latticeOrigin"});
+        Region r;
+        r.name = name;
+        r.dict = &rd;
+        r.surface = rd.getOrDefault<std::string>("surface", name);
+        const std::string phaseName = rd.getOrDefault<std::string>("phase", name);
+        try
+        {
+            r.phase = phases.index(phaseName);
+        }
+        catch (const FatalError& e)
+        {
+            rd.fatal("phase", e.what());
+        }
+        try
+        {
+            r.polygon.emplace(geometry.surface(r.surface));
+        }
+        catch (const FatalError& e)
+        {
+            rd.fatal("surface", e.what());
+        }
+        const std::optional<Vector2> origin =
+            rd.found("latticeOrigin") ? std::optional<Vector2>(rd.get<Vector2>("latticeOrigin")) : defaultOrigin;
+        r.points = seedLattice(*r.polygon, dx, origin);
+        if (r.points.empty())
+        {
+            char buf[64];
+            std::snprintf(buf, sizeof buf, "%g", dx);
+            rd.fatal("surface", "no lattice node falls inside physical surface '" + r.surface
+                     + "' (particle spacing " + buf + " too large for it?)");
+        }
+        regions.push_back(std::move(r));
+    }
+
+    // 2. regions must not overlap
+    for (std::size_t a = 0; a < regions.size(); ++a)
+        for (std::size_t b = 0; b < regions.size(); ++b)
+        {
+            if (a == b) continue;
+            std::size_t n = 0;
+            for (const auto& p : regions[a].points) n += regions[b].polygon->contains(p);
+            if (n > 0)
+                regionsDict.fatal(regions[a].name, "regions '" + regions[a].name + "' and '" + regions[b].name
+                                  + "' overlap: " + std::to_string(n) + " particles of '" + regions[a].name
+                                  + "' lie inside physical surface '" + regions[b].surface
+                                  + "'; the surfaces of two regions must not overlap");
+        }
+
+    // 3. particles with their hydrostatic state
+    FluidSeedResult res;
+    const double gz = -gravity[1];
+    for (const auto& r : regions)
+    {
+        const Phase& ph = phases[std::size_t(r.phase)];
+        SeedRegionSummary s;
+        s.name = r.name;
+        s.surface = r.surface;
+        s.phase = ph.name;
+        s.freeSurface = r.dict->getOrDefault<double>("freeSurface", r.polygon->bounds().max[1]);
+        s.surfaceArea = r.polygon->area();
+        for (const auto& p : r.points)
+        {
+            const double pressure = hydrostatic ? ph.chi + ph.rho0 * gz * (s.freeSurface - p[1]) : ph.chi;
+            const double rho = hydrostatic ? ph.density(pressure) : ph.rho0;
+            const double m = rho * dx * dx;
+            const std::size_t i = res.fluid.push(p[0], p[1], m, rho, ParticleKind::fluid, r.phase);
+            res.fluid.p[i] = pressure;
+            s.mass += m;
+        }
+        s.nParticles = r.points.size();
+        s.latticeArea = double(s.nParticles) * dx * dx;
+        res.regions.push_back(s);
+    }
+    return res;
+}
+
+
+void FluidSeedResult::print(std::ostream& os, double dx) const
+{
+    char line[512];
+    std::snprintf(line, sizeof line, "%-14s %-14s %-10s %10s %14s %12s %12s %8s\n", "region", "surface", "phase",
+                  "particles", "mass [kg/m]", "area [m2]", "N dx^2 [m2]", "ratio");
+    os << line;
+    std::size_t n = 0;
+    double mass = 0.0;
+    for (const auto& r : regions)
+    {
+        std::snprintf(line, sizeof line, "%-14s %-14s %-10s %10zu %14.6g %12.6g %12.6g %8.4f\n", r.name.c_str(),
+                      r.surface.c_str(), r.phase.c_str(), r.nParticles, r.mass, r.surfaceArea, r.latticeArea,
+                      r.surfaceArea > 0.0 ? r.latticeArea / r.surfaceArea : 0.0);
+        os << line;
+        n += r.nParticles;
+        mass += r.mass;
+    }
+    std::snprintf(line, sizeof line, "%-41s %10zu %14.6g   (dx = %g)\n", "total", n, mass, dx);
+    os << line;
+}
+
+} // namespace sph

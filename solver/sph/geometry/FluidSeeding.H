@@ -1,0 +1,71 @@
+/*---------------------------------------------------------------------------*\
+  twoPhaseSph: FluidSeeding
+
+  What seedParticles does, as library code: fill the physical surfaces
+  named in system/seedDict with fluid particles of their phase.
+
+    geometry    "constant/geometry/tank.geo";   // relative to the case
+    regions
+    {
+        water
+        {
+            surface     water;      // physical surface (default: region name)
+            phase       water;      // phase of constant/phaseProperties (default: region name)
+            freeSurface 0.6;        // optional: y of the free surface [m]
+                                    //   (default: max y of the region)
+            latticeOrigin (0 0);    // optional: lattice alignment point
+        }
+    }
+    hydrostatic     on;             // default on
+    latticeOrigin   (0 0);          // optional default for every region
+
+  Each region is seeded on the square lattice of LatticeSeeder (nodes at
+  (i + 1/2) dx from the region's bounding-box min corner, or from the
+  lattice origin). With hydrostatic on, a particle at height y gets
+      p = chi + rho0 * gz * (freeSurface - y),   gz = -g_y,
+  (chi the background pressure, so p = chi at the free surface), density
+  rho = phase.density(p) from the Tait equation of state, mass rho dx^2;
+  with hydrostatic off, p = chi, rho = rho0. Velocities are zero.
+  Two regions may not overlap: a particle of one region inside the surface
+  of another is a FatalError naming both.
+\*---------------------------------------------------------------------------*/
+#pragma once
+
+#include "Dictionary.H"
+#include "ParticleSet.H"
+#include "PhaseProperties.H"
+
+#include <filesystem>
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+namespace sph
+{
+
+struct SeedRegionSummary
+{
+    std::string name, surface, phase;
+    std::size_t nParticles = 0;
+    double mass = 0.0;          //!< sum of particle masses [kg/m]
+    double surfaceArea = 0.0;   //!< area of the polygon [m^2]
+    double latticeArea = 0.0;   //!< nParticles dx^2 [m^2]
+    double freeSurface = 0.0;   //!< y of the free surface used [m]
+};
+
+struct FluidSeedResult
+{
+    ParticleSet fluid;                        //!< kind fluid, ids 0..N-1
+    std::vector<SeedRegionSummary> regions;
+
+    //- Table of the regions (particles, mass, area check)
+    void print(std::ostream& os, double dx) const;
+};
+
+//- Seed the regions of seedDict (see the header comment). caseDir resolves
+//  the geometry path; dx is the particle spacing.
+FluidSeedResult seedFluid(const Dictionary& seedDict, const std::filesystem::path& caseDir,
+                          const PhaseProperties& phases, const Vector2& gravity, double dx,
+                          bool verbose = false);
+
+} // namespace sph

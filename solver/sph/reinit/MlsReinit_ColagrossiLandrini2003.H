@@ -1,0 +1,109 @@
+/*---------------------------------------------------------------------------*\
+  twoPhaseSph: MlsReinit_ColagrossiLandrini2003
+
+  First-order moving-least-squares density re-initialisation, applied every
+  `interval` steps (the paper: 20) to the fluid particles:
+
+      rho_a = sum_b m_b W^MLS_ab,   W^MLS_ab = beta_a . (1, x_ab, y_ab) W_ab
+      beta_a = A_a^{-1} (1, 0, 0),  A_a = sum_b W_ab V_b (1,x_ab,y_ab)(1,x_ab,y_ab)^T
+
+  with V_b = m_b / rho_b and x_ab = x_a - x_b. It reproduces a linear density
+  field exactly. Done strictly per phase: only fluid neighbours of the same
+  phase enter the sums (mixing water and air in one MLS fit would smear the
+  1000:1 density jump across the interface). Walls are excluded.
+  Where A_a is (near) singular — a particle with too few same-phase
+  neighbours, at a splash tip — the zeroth-order Shepard filter is used
+  instead, and a particle with only itself keeps its density.
+
+  Reference: A. Colagrossi, M. Landrini (2003), Numerical simulation of
+  interfacial flows by smoothed particle hydrodynamics, J. Comput. Phys.
+  191, 448-475, section 2.3; Gong et al. (2016) use it every 20 steps.
+\*---------------------------------------------------------------------------*/
+#pragma once
+
+#include "SolverData.H"
+
+#include <Eigen/Dense>
+#include <cmath>
+#include <vector>
+
+namespace sph
+{
+
+template<class Kernel>
+void mlsReinitialise(SolverData& d, const Kernel& K, std::vector<double>& newRho)
+{
+    auto& P = d.p;
+    const std::size_t n = P.size();
+    const double sup2 = 4.0 * K.h * K.h;
+    const double* x = P.x.data(); const double* y = P.y.data();
+    const double* rho = P.rho.data(); const double* m = P.m.data();
+    const std::uint8_t* kind = P.kind.data();
+    const std::int32_t* phase = P.phase.data();
+    newRho.resize(n);
+    const double detTol = 1e-3;   // relative: det(A) vs det of the full-support value ~ (W0 h^2)^... (see below)
+
+    #pragma omp parallel for schedule(static)
+    for (std::size_t a = 0; a < n; ++a)
+    {
+        if (kind[a] != 0) { newRho[a] = rho[a]; continue; }
+        Eigen::Matrix3d A = Eigen::Matrix3d::Zero();
+        const double xa = x[a], ya = y[a];
+        const std::int32_t pha = phase[a];
+        d.cells.forEachNeighbourRange(xa, ya, [&](std::size_t b0, std::size_t b1) {
+            for (std::size_t b = b0; b < b1; ++b)
+            {
+                if (kind[b] != 0 || phase[b] != pha) continue;
+                const double rx = xa - x[b], ry = ya - y[b];
+                const double r2 = rx * rx + ry * ry;
+                if (r2 >= sup2) continue;
+                const double wv = K.W(std::sqrt(r2)) * m[b] / rho[b];
+                const Eigen::Vector3d e(1.0, rx, ry);
+                A.noalias() += wv * e * e.transpose();
+            }
+        });
+        // Scale-free conditioning test: A with the moments divided by h.
+        const double hh = K.h;
+        Eigen::Matrix3d As = A;
+        As.row(1) /= hh; As.row(2) /= hh; As.col(1) /= hh; As.col(2) /= hh;
+        const double det = As.determinant();
+        double num = 0.0;
+        if (det > detTol * As(0, 0) * As(0, 0) * As(0, 0))
+        {
+            const Eigen::Vector3d beta = A.inverse().col(0);
+            d.cells.forEachNeighbourRange(xa, ya, [&](std::size_t b0, std::size_t b1) {
+                for (std::size_t b = b0; b < b1; ++b)
+                {
+                    if (kind[b] != 0 || phase[b] != pha) continue;
+                    const double rx = xa - x[b], ry = ya - y[b];
+                    const double r2 = rx * rx + ry * ry;
+                    if (r2 >= sup2) continue;
+                    num += m[b] * K.W(std::sqrt(r2)) * (beta[0] + beta[1] * rx + beta[2] * ry);
+                }
+            });
+            newRho[a] = num;
+        }
+        else if (A(0, 0) > 0.0)
+        {
+            // Shepard: sum m_b W_ab / sum V_b W_ab
+            d.cells.forEachNeighbourRange(xa, ya, [&](std::size_t b0, std::size_t b1) {
+                for (std::size_t b = b0; b < b1; ++b)
+                {
+                    if (kind[b] != 0 || phase[b] != pha) continue;
+                    const double rx = xa - x[b], ry = ya - y[b];
+                    const double r2 = rx * rx + ry * ry;
+                    if (r2 >= sup2) continue;
+                    num += m[b] * K.W(std::sqrt(r2));
+                }
+            });
+            newRho[a] = num / A(0, 0);
+        }
+        else
+        {
+            newRho[a] = rho[a];
+        }
+    }
+    P.rho.swap(newRho);
+}
+
+} // namespace sph

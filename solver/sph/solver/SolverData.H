@@ -1,0 +1,52 @@
+/*---------------------------------------------------------------------------*\
+  twoPhaseSph: SolverData
+
+  What every solver stage works on: the particles (ParticleSet, in cell
+  order), the per-step scratch fields at time level n, the cell list, the
+  schemes and the phases. Stages are free functions or small classes taking
+  a SolverData&, in the spirit of SPHinXsys' small per-particle pieces.
+\*---------------------------------------------------------------------------*/
+#pragma once
+
+#include "CellList.H"
+#include "ParticleSet.H"
+#include "PhaseProperties.H"
+#include "SphSchemes.H"
+
+#include <cstdint>
+#include <vector>
+
+namespace sph
+{
+
+struct SolverData
+{
+    ParticleSet p;
+    StateInfo info;
+    SphSchemes schemes;
+    PhaseProperties phases;
+    Vector2 g{0.0, -9.81};
+
+    // Scratch at time level n (sized with the particles; reordered never:
+    // they are recomputed every step after sorting)
+    std::vector<double> un, vn, rhon;   //!< predicted velocity and density at n
+    std::vector<double> c;              //!< sound speed at n
+    std::vector<double> k;              //!< artificial viscosity switch, eq. (9)
+    std::vector<double> xu, xv;         //!< XSPH velocity correction
+    std::vector<double> sortBuf;
+    std::vector<std::int64_t> indexOfId; //!< particle id -> current index
+
+    std::vector<Vector2> groupAccel;    //!< acceleration of each wall group (moving tanks, bodies)
+
+    CellList cells;
+    std::size_t nFluid = 0, nWall = 0;
+
+    void resizeScratch()
+    {
+        const std::size_t n = p.size();
+        for (auto* a : {&un, &vn, &rhon, &c, &k, &xu, &xv}) a->assign(n, 0.0);
+        indexOfId.assign(n, -1);
+    }
+};
+
+} // namespace sph

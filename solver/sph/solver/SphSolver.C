@@ -1,0 +1,261 @@
+#include "SphSolver.H"
+
+#include "Kernels.H"
+#include "MlsReinit_ColagrossiLandrini2003.H"
+#include "ViscositySwitch_ColagrossiLandrini2003.H"
+#include "WcsphForces_ColagrossiLandrini2003.H"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+namespace sph
+{
+
+SphSolver::SphSolver(ParticleSet particles, StateInfo info, SphSchemes schemes,
+                     PhaseProperties phases, Vector2 g)
+{
+    d_.p = std::move(particles);
+    d_.info = std::move(info);
+    d_.schemes = schemes;
+    d_.phases = std::move(phases);
+    d_.g = g;
+    if (d_.info.dx > 0 && std::abs(d_.info.dx - schemes.dx) > 1e-9 * schemes.dx)
+    {
+        std::ostringstream os;
+        os << "the particles were made with particleSpacing " << d_.info.dx
+           << " but system/sphSchemes has particleSpacing " << schemes.dx
+           << "; re-run seedParticles and makeBoundaryParticles";
+        throw FatalError(os.str());
+    }
+    d_.info.dx = schemes.dx;
+    d_.info.h = schemes.h;
+
+    auto& P = d_.p;
+    d_.nFluid = 0;
+    d_.nWall = 0;
+    std::int32_t nGroups = 0;
+    for (std::size_t i = 0; i < P.size(); ++i)
+    {
+        if (P.phase[i] < 0 || static_cast<std::size_t>(P.phase[i]) >= d_.phases.size())
+            throw FatalError("particle id " + std::to_string(P.id[i]) + " has phase index "
+                             + std::to_string(P.phase[i]) + " but constant/phaseProperties lists "
+                             + std::to_string(d_.phases.size()) + " phase(s)");
+        if (P.id[i] < 0 || static_cast<std::size_t>(P.id[i]) >= P.size())
+            throw FatalError("particle ids must be 0..N-1 (found id " + std::to_string(P.id[i]) + ")");
+        if (P.kind[i] == 0) ++d_.nFluid; else ++d_.nWall;
+        nGroups = std::max(nGroups, P.group[i] + 1);
+    }
+    d_.groupAccel.assign(static_cast<std::size_t>(std::max(nGroups, 1)), Vector2{0.0, 0.0});
+    d_.resizeScratch();
+    setDomain();
+    updateIndexOfId();
+
+    boundary_ = makeBoundaryTreatment(schemes.boundary);
+    boundary_->init(d_);
+}
+
+SphSolver SphSolver::fromCase(const std::filesystem::path& caseDir, ParticleSet p, StateInfo info)
+{
+    return SphSolver(std::move(p), std::move(info), SphSchemes::read(caseDir),
+                     PhaseProperties::read(caseDir), readGravity(caseDir));
+}
+
+void SphSolver::setDomain()
+{
+    const auto& P = d_.p;
+    double x0, y0, x1, y1;
+    if (d_.schemes.hasDomain)
+    {
+        x0 = d_.schemes.domainMin[0]; y0 = d_.schemes.domainMin[1];
+        x1 = d_.schemes.domainMax[0]; y1 = d_.schemes.domainMax[1];
+    }
+    else
+    {
+        x0 = y0 = std::numeric_limits<double>::max();
+        x1 = y1 = -x0;
+        for (std::size_t i = 0; i < P.size(); ++i)
+        {
+            x0 = std::min(x0, P.x[i]); x1 = std::max(x1, P.x[i]);
+            y0 = std::min(y0, P.y[i]); y1 = std::max(y1, P.y[i]);
+        }
+        if (P.size() == 0) { x0 = y0 = 0; x1 = y1 = 1; }
+        const double m = 0.1 * std::max(x1 - x0, y1 - y0) + 4.0 * d_.schemes.h;
+        x0 -= m; y0 -= m; x1 += m; y1 += m;
+    }
+    d_.cells.setDomain(x0, y0, x1, y1, d_.schemes.support());
+}
+
+void SphSolver::updateIndexOfId()
+{
+    const auto& P = d_.p;
+    for (std::size_t i = 0; i < P.size(); ++i) d_.indexOfId[static_cast<std::size_t>(P.id[i])] = static_cast<std::int64_t>(i);
+}
+
+double SphSolver::maxDeltaT(double maxCo) const
+{
+    const auto& P = d_.p;
+    const auto& phases = d_.phases.phases();
+    const double h = d_.schemes.h;
+    const double gmag = std::hypot(d_.g[0], d_.g[1]);
+    double minCfl = std::numeric_limits<double>::max();
+    double maxAcc = gmag;
+    double maxNu = 0.0;
+    for (const auto& ph : phases) maxNu = std::max(maxNu, ph.nu);
+    const std::size_t n = P.size();
+    #pragma omp parallel for reduction(min : minCfl) reduction(max : maxAcc) schedule(static)
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        if (P.kind[i] != 0) continue;
+        const double c = phases[P.phase[i]].soundSpeed(P.rho[i]);
+        const double uu = std::hypot(P.u[i], P.v[i]);
+        minCfl = std::min(minCfl, h / (c + uu));
+        maxAcc = std::max(maxAcc, std::hypot(P.ax[i], P.ay[i]));
+    }
+    double dt = maxCo * minCfl;                                   // eq. (14)
+    if (maxAcc > 0) dt = std::min(dt, 0.25 * std::sqrt(h / maxAcc));  // body force (Monaghan 1992)
+    if (maxNu > 0) dt = std::min(dt, 0.125 * h * h / maxNu);       // viscous diffusion
+    return dt;
+}
+
+void SphSolver::preSolve()
+{
+    auto& P = d_.p;
+    d_.cells.build(P.x, P.y);
+    if (!d_.cells.isIdentity())
+    {
+        P.permute(d_.cells.order(), d_.sortBuf);
+        d_.cells.build(P.x, P.y);   // now identity: cell ranges refer to sorted indices
+        updateIndexOfId();
+    }
+
+    // predict level n (kick of the previous step's second half)
+    const double hdt = 0.5 * d_.info.dt;
+    const auto& phases = d_.phases.phases();
+    const std::size_t n = P.size();
+    #pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        if (P.kind[i] == 0)
+        {
+            d_.un[i] = P.u[i] + hdt * P.ax[i];
+            d_.vn[i] = P.v[i] + hdt * P.ay[i];
+            d_.rhon[i] = P.rho[i] + hdt * P.drho[i];
+            const Phase& ph = phases[P.phase[i]];
+            P.p[i] = ph.pressure(d_.rhon[i]);
+            d_.c[i] = ph.soundSpeed(d_.rhon[i]);
+        }
+        else
+        {
+            d_.un[i] = P.u[i];
+            d_.vn[i] = P.v[i];
+            d_.rhon[i] = P.rho[i] + hdt * P.drho[i];
+        }
+        d_.k[i] = 1.0;
+    }
+}
+
+void SphSolver::boundaryPressure()
+{
+    boundary_->updateWalls(d_);
+}
+
+void SphSolver::forces()
+{
+    const bool xsph = d_.schemes.xsphEpsilon > 0.0;
+    const bool dyn = boundary_->wallsIntegrateDensity();
+    withKernel(d_.schemes.kernel, d_.schemes.h, [&](const auto& K) {
+        if (d_.schemes.viscositySwitch && d_.schemes.alpha > 0.0) computeViscositySwitch(d_, K);
+        using Kt = std::decay_t<decltype(K)>;
+        if (xsph && dyn) computeRates<Kt, true, true>(d_, K);
+        else if (xsph) computeRates<Kt, true, false>(d_, K);
+        else if (dyn) computeRates<Kt, false, true>(d_, K);
+        else computeRates<Kt, false, false>(d_, K);
+    });
+}
+
+void SphSolver::integrate(double dt)
+{
+    auto& P = d_.p;
+    const double dtAvg = 0.5 * (d_.info.dt + dt);
+    const bool dyn = boundary_->wallsIntegrateDensity();
+    const bool xsph = d_.schemes.xsphEpsilon > 0.0;
+    const double xmin = d_.cells.xmin(), xmax = d_.cells.xmax();
+    const double ymin = d_.cells.ymin(), ymax = d_.cells.ymax();
+    const auto& phases = d_.phases.phases();
+    const std::size_t n = P.size();
+    int failed = 0;
+
+    #pragma omp parallel for schedule(static) reduction(max : failed)
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        if (P.kind[i] != 0)
+        {
+            if (dyn) P.rho[i] += dtAvg * P.drho[i];
+            continue;
+        }
+        P.u[i] += dtAvg * P.ax[i];                         // eq. (12)
+        P.v[i] += dtAvg * P.ay[i];
+        P.rho[i] += dtAvg * P.drho[i];                     // eq. (11)
+        const double cu = xsph ? d_.xu[i] : 0.0, cv = xsph ? d_.xv[i] : 0.0;
+        P.x[i] += (P.u[i] + cu) * dt;                      // eq. (13) + XSPH
+        P.y[i] += (P.v[i] + cv) * dt;
+        const double r = P.rho[i] / phases[P.phase[i]].rho0;
+        const bool ok = std::isfinite(P.x[i]) && std::isfinite(P.y[i]) && std::isfinite(P.u[i])
+                     && std::isfinite(P.v[i]) && P.x[i] >= xmin && P.x[i] <= xmax
+                     && P.y[i] >= ymin && P.y[i] <= ymax && r >= densityMin_ && r <= densityMax_;
+        if (!ok) failed = 1;
+    }
+    if (failed)
+    {
+        // report the first failing particle (serial, deterministic)
+        for (std::size_t i = 0; i < n; ++i)
+        {
+            if (P.kind[i] != 0) continue;
+            const double r = P.rho[i] / phases[P.phase[i]].rho0;
+            const bool finite = std::isfinite(P.x[i]) && std::isfinite(P.y[i])
+                             && std::isfinite(P.u[i]) && std::isfinite(P.v[i]) && std::isfinite(r);
+            const bool inside = P.x[i] >= xmin && P.x[i] <= xmax && P.y[i] >= ymin && P.y[i] <= ymax;
+            const bool sane = r >= densityMin_ && r <= densityMax_;
+            if (finite && inside && sane) continue;
+            std::ostringstream os;
+            os.precision(6);
+            os << "the run diverged at step " << d_.info.step + 1 << ", time " << d_.info.time + dt
+               << ": particle id " << P.id[i] << " (" << d_.phases[P.phase[i]].name << ") ";
+            if (!finite) os << "has a non-finite value (x " << P.x[i] << ", y " << P.y[i]
+                            << ", u " << P.u[i] << ", v " << P.v[i] << ", rho " << P.rho[i] << ")";
+            else if (!inside) os << "left the domain [" << xmin << ", " << xmax << "] x [" << ymin << ", " << ymax
+                                 << "] at (" << P.x[i] << ", " << P.y[i] << ")";
+            else os << "has density " << P.rho[i] << ", " << r << " x rho0, outside the sane range ["
+                    << densityMin_ << ", " << densityMax_ << "] x rho0";
+            os << ". Reduce maxCo/deltaT, raise artificialViscosity alpha, or check the walls. "
+                  "The last written time directory is the last good state.";
+            throw DivergenceError(os.str());
+        }
+    }
+    d_.info.time += dt;
+    d_.info.dt = dt;
+    ++d_.info.step;
+}
+
+void SphSolver::postSolve()
+{
+    if (d_.schemes.reinit == ReinitType::MLS && d_.info.step % d_.schemes.reinitInterval == 0)
+    {
+        withKernel(d_.schemes.kernel, d_.schemes.h, [&](const auto& K) {
+            // cell lists refer to the positions of level n; the particles have
+            // moved by at most ~0.3 h since, so rebuild for an exact support.
+            d_.cells.build(d_.p.x, d_.p.y);
+            if (!d_.cells.isIdentity())
+            {
+                d_.p.permute(d_.cells.order(), d_.sortBuf);
+                d_.cells.build(d_.p.x, d_.p.y);
+                updateIndexOfId();
+            }
+            mlsReinitialise(d_, K, reinitBuf_);
+        });
+    }
+}
+
+} // namespace sph

@@ -1,0 +1,78 @@
+/*---------------------------------------------------------------------------*\
+  twoPhaseSph: SphSolver
+
+  The weakly compressible SPH solver of Gong et al. (2016) as a set of
+  stages that the application's driver loop calls in order, as OpenFOAM's
+  foamRun calls a solver module:
+
+      dt = maxDeltaT(...)   CFL eq. (14) + body-force limit, from the state
+      preSolve()            sort by cell, predict u^n, rho^n, EOS eq. (6)
+      boundaryPressure()    wall p and rho (dynamic or eq. 15)
+      forces()              switch eq. (9), rates eqs. (3), (10), XSPH
+      integrate(dt)         leapfrog eqs. (11)-(13), divergence checks
+      postSolve()           MLS density re-initialisation every N steps
+
+  State between steps (what a restart needs, all in the ParticleSet):
+  r^n, u^{n-1/2}, rho^{n-1/2}, a^{n-1}, drho^{n-1}, and dt^{n-1} in StateInfo.
+\*---------------------------------------------------------------------------*/
+#pragma once
+
+#include "BoundaryTreatment.H"
+#include "Error.H"
+#include "SolverData.H"
+
+#include <filesystem>
+#include <memory>
+#include <stdexcept>
+#include <string>
+
+namespace sph
+{
+
+//- A run that diverged (NaN, escaped particle, density out of range)
+struct DivergenceError : FatalError
+{
+    using FatalError::FatalError;
+};
+
+class SphSolver
+{
+    SolverData d_;
+    std::unique_ptr<BoundaryTreatment> boundary_;
+    std::vector<double> reinitBuf_;
+    double densityMin_ = 0.5, densityMax_ = 2.0;   //!< sane range of rho/rho0
+
+    void setDomain();
+    void updateIndexOfId();
+
+public:
+    SphSolver(ParticleSet particles, StateInfo info, SphSchemes schemes,
+              PhaseProperties phases, Vector2 g);
+
+    //- Construct by reading system/sphSchemes, constant/phaseProperties, constant/g
+    static SphSolver fromCase(const std::filesystem::path& caseDir, ParticleSet p, StateInfo info);
+
+    double maxDeltaT(double maxCo) const;
+    void preSolve();
+    void boundaryPressure();
+    void forces();
+    void integrate(double dt);
+    void postSolve();
+
+    //- One whole step with the given dt (tests and simple drivers)
+    void step(double dt)
+    {
+        preSolve(); boundaryPressure(); forces(); integrate(dt); postSolve();
+    }
+
+    const SolverData& data() const { return d_; }
+    SolverData& data() { return d_; }
+    const ParticleSet& particles() const { return d_.p; }
+    const StateInfo& info() const { return d_.info; }
+    double time() const { return d_.info.time; }
+    std::int64_t timeIndex() const { return d_.info.step; }
+    const BoundaryTreatment& boundary() const { return *boundary_; }
+    std::size_t nFluid() const { return d_.nFluid; }
+};
+
+} // namespace sph

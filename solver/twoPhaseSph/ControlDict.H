@@ -1,0 +1,52 @@
+/*---------------------------------------------------------------------------*\
+  twoPhaseSph: ControlDict
+
+  system/controlDict with OpenFOAM's meanings (see
+  etc/caseDicts/annotated/controlDict for every key):
+
+      application     twoPhaseSph;
+      startFrom       latestTime;     // startTime | latestTime
+      startTime       0;
+      endTime         1.5;
+      deltaT          1e-4;           // first / fixed step [s]
+      adjustTimeStep  yes;            // CFL eq. (14) + body-force limit
+      maxCo           0.3;            // the CFL coefficient of eq. (14)
+      maxDeltaT       1;              // optional upper bound [s]
+      writeControl    adjustableRunTime;   // timeStep | runTime | adjustableRunTime
+      writeInterval   0.05;
+      purgeWrite      0;              // keep only the newest N written times (0: all)
+      writeVTK        yes;            // VTK/fluid.vtu.series and VTK/walls.vtu.series
+      writeFormat     binary;         // state files are HDF5 (binary) always
+\*---------------------------------------------------------------------------*/
+#pragma once
+
+#include "Dictionary.H"
+
+#include <filesystem>
+#include <string>
+
+namespace sph
+{
+
+enum class WriteControl { timeStep, runTime, adjustableRunTime };
+
+struct ControlDict
+{
+    std::string application = "twoPhaseSph";
+    bool startFromLatest = false;
+    double startTime = 0.0;
+    double endTime = 0.0;
+    double deltaT = 1e-4;
+    bool adjustTimeStep = true;
+    double maxCo = 0.3;
+    double maxDeltaT = 1e300;
+    WriteControl writeControl = WriteControl::adjustableRunTime;
+    double writeInterval = 0.1;
+    int purgeWrite = 0;
+    bool writeVTK = true;
+
+    static ControlDict read(const std::filesystem::path& caseDir);
+    static ControlDict fromDictionary(const Dictionary& d);
+};
+
+} // namespace sph

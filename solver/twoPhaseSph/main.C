@@ -1,0 +1,45 @@
+/*---------------------------------------------------------------------------*\
+Application
+    twoPhaseSph
+
+Description
+    Weakly compressible SPH solver for single- and two-phase (water-air)
+    free-surface flows with fluid-structure interaction, after Gong, Shao,
+    Liu, Wang & Tan (2016), J. Fluids Struct. 65, 155-179: Colagrossi-
+    Landrini (2003) formulation, Tait EOS with background pressure,
+    artificial viscosity with switch, XSPH, MLS density re-initialisation,
+    leapfrog with a CFL time step, and either the dynamic boundary or the
+    paper's pressure-interpolation boundary (eq. 15).
+
+Usage
+    twoPhaseSph [-case DIR] [-threads N]
+
+    Reads   system/controlDict, system/sphSchemes, system/functions (optional),
+            constant/phaseProperties, constant/g,
+            <startTime>/particles.h5 (made by seedParticles and
+            makeBoundaryParticles; or a written time with startFrom latestTime)
+    Writes  <time>/particles.h5 every write interval (restartable, bitwise),
+            VTK/fluid.vtu.series and VTK/walls.vtu.series (open in ParaView),
+            postProcessing/<function>/<startTime>/... (system/functions),
+            the log on stderr (runApplication puts it in log.twoPhaseSph);
+            a successful run's log ends with "End".
+
+    A progress line (time, step, dt, particle-steps/s, estimated time left)
+    is printed every few seconds. A diverging run stops with a message
+    naming the step, time and particle; the last written time is kept.
+
+Examples
+    twoPhaseSph -case tutorials/hydrostatic/tank
+    OMP_NUM_THREADS=2 twoPhaseSph > /dev/null 2> log.twoPhaseSph
+\*---------------------------------------------------------------------------*/
+
+#include "ArgList.H"
+#include "CaseRunner.H"
+#include "twoPhaseSphUsage.H"
+
+int main(int argc, char** argv)
+{
+    return sph::runApplication(argc, argv, applicationUsage,
+        {{"threads", "N", "Number of OpenMP threads (default: OMP_NUM_THREADS or all cores)"}},
+        [](const sph::ArgList& args) { return sph::runCase(args); });
+}

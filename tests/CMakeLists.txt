@@ -1,0 +1,26 @@
+# Test suite: labels unit (GoogleTest), cli (every executable's command line),
+# regression (real binaries on reduced cases vs reference data).
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+file(GLOB SPH_UNIT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.C)
+add_executable(unitTests ${SPH_UNIT_SOURCES})
+target_link_libraries(unitTests PRIVATE sph::sph sph::io sph::core GTest::gtest GTest::gtest_main)
+target_compile_definitions(unitTests PRIVATE SPH_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+                                             SPH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+sph_target_defaults(unitTests)
+# One OpenMP thread per test: ctest runs tests side by side (-j2 on 2 cores),
+# and oversubscribed OpenMP barriers are slower by orders of magnitude.
+gtest_discover_tests(unitTests PROPERTIES LABELS unit ENVIRONMENT OMP_NUM_THREADS=1 DISCOVERY_TIMEOUT 60)
+
+# Shell-driven tests: bash <script> <bin dir> <source dir>; exit 0 = pass.
+foreach(label cli regression)
+  file(GLOB scripts CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${label}/*.sh)
+  foreach(script ${scripts})
+    get_filename_component(stem ${script} NAME_WE)
+    add_test(NAME ${label}.${stem}
+             COMMAND bash ${script} ${CMAKE_BINARY_DIR}/bin ${CMAKE_SOURCE_DIR}
+             WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+    set_tests_properties(${label}.${stem} PROPERTIES LABELS ${label} TIMEOUT 1200 ENVIRONMENT OMP_NUM_THREADS=1)
+  endforeach()
+endforeach()

@@ -1,0 +1,259 @@
+#!/usr/bin/env bash
+# CLI test of the shell side: etc/RunFunctions, etc/CleanFunctions, etc/bootstrap
+# (check mode only: no apt), the top-level Allrun's argument handling and .ci/run.
+# Run by ctest as: bash allrunScripts.sh <binDir> <sourceDir>; exit 0 = pass.
+# shellcheck disable=SC2016  # snippets in single quotes are expanded by the inner bash
+set -euo pipefail
+
+binDir="$(cd "${1:?usage: allrunScripts.sh <binDir> <sourceDir>}" 2>/dev/null && pwd -P || echo "$1")"
+srcDir="$(cd "${2:?usage: allrunScripts.sh <binDir> <sourceDir>}" && pwd -P)"
+
+tmp="$(mktemp -d)"
+trap 'rm -rf "$tmp"' EXIT
+
+nFail=0
+pass() { echo "PASS: $*"; }
+failed() { echo "FAIL: $*" >&2; nFail=$((nFail + 1)); }
+check() {  # check "description" command...
+    local what="$1"
+    shift
+    if "$@"; then pass "$what"; else failed "$what"; fi
+}
+contains() { grep -qF -- "$2" <<< "$1"; }
+lacks() { ! grep -qF -- "$2" <<< "$1"; }
+lacksLine() { ! grep -qx -- "$2" <<< "$1"; }
+
+# A fake case and fake applications (in a bin dir that has no sphDictionary)
+fakeBin="$tmp/fakeBin"
+mkdir -p "$fakeBin"
+cat > "$fakeBin/okApp" <<'EOF'
+#!/usr/bin/env bash
+echo "okApp stdout $*"
+echo "okApp stderr" >&2
+EOF
+cat > "$fakeBin/failApp" <<'EOF'
+#!/usr/bin/env bash
+for i in $(seq 1 30); do echo "failApp line $i"; done
+exit 3
+EOF
+chmod +x "$fakeBin/okApp" "$fakeBin/failApp"
+
+makeCase() {
+    local c="$1"
+    mkdir -p "$c/system" "$c/constant/geometry"
+    cat > "$c/system/controlDict" <<'EOF'
+FoamFile
+{
+    format      ascii;
+    class       dictionary;
+    object      controlDict;
+}
+// applicationOld  notThis;
+application     twoPhaseSph;   // the solver
+
+endTime         1;
+EOF
+    echo 'Point(1) = {0, 0, 0};' > "$c/constant/geometry/tank.geo"
+    echo '(0 -9.81)' > "$c/constant/g"
+}
+
+caseDir="$tmp/case"
+makeCase "$caseDir"
+
+# Run a snippet in a fresh bash with RunFunctions sourced, in the case.
+# SPH_BIN=fakeBin: no sphDictionary there, so getApplication uses its fallback.
+inCase() {
+    (cd "$caseDir" && SPH_BIN="$fakeBin" bash -c ". '$srcDir/etc/RunFunctions'; $1" 2>&1)
+}
+
+#------------------------------------------------------------------------------
+# RunFunctions: environment
+out=$(inCase 'echo "$SPH_PROJECT_DIR|$SPH_BIN|$SPH_PYTHON"; command -v okApp')
+check "SPH_PROJECT_DIR is the source dir, SPH_BIN overridable, SPH_PYTHON default" \
+    test "$(head -n 1 <<< "$out")" = "$srcDir|$fakeBin|/usr/bin/python3"
+check "SPH_BIN is prepended to PATH" test "$(tail -n 1 <<< "$out")" = "$fakeBin/okApp"
+out=$(cd "$caseDir" && env -u SPH_BIN bash -c ". '$srcDir/etc/RunFunctions'; echo \"\$SPH_BIN\"")
+check "SPH_BIN defaults to <project>/build/bin" test "$out" = "$srcDir/build/bin"
+out=$(cd /tmp && bash -c "set -euo pipefail; . '$srcDir/etc/RunFunctions'; echo sourced-ok; false || echo not-e")
+check "RunFunctions can be sourced under set -euo pipefail from any dir" contains "$out" "sourced-ok"
+out=$(bash -c ". '$srcDir/etc/RunFunctions'; false; echo still-running")
+check "sourcing RunFunctions does not set -e" contains "$out" "still-running"
+
+# runApplication: log, skip, -append, -overwrite, -s
+out=$(inCase 'runApplication okApp a b; echo rc=$?')
+check "runApplication returns 0 on success" contains "$out" "rc=0"
+check "runApplication writes log.okApp with stdout and stderr" \
+    grep -q "okApp stdout a b" "$caseDir/log.okApp"
+check "log.okApp contains stderr too" grep -q "okApp stderr" "$caseDir/log.okApp"
+
+out=$(inCase 'runApplication okApp second; echo rc=$?')
+check "second runApplication is skipped with the message" \
+    contains "$out" "okApp already run on $caseDir: remove log file 'log.okApp' to re-run"
+check "skipped runApplication returns 0" contains "$out" "rc=0"
+check "skipped run leaves the log unchanged" bash -c "! grep -q second '$caseDir/log.okApp'"
+
+inCase 'runApplication -append okApp appended' > /dev/null
+check "-append appends to the log" \
+    bash -c "grep -q 'okApp stdout a b' '$caseDir/log.okApp' && grep -q appended '$caseDir/log.okApp'"
+inCase 'runApplication -o okApp overwritten' > /dev/null
+check "-overwrite replaces the log" \
+    bash -c "grep -q overwritten '$caseDir/log.okApp' && ! grep -q appended '$caseDir/log.okApp'"
+inCase 'runApplication -s fine okApp suffixed' > /dev/null
+check "-s suffix writes log.okApp.fine" grep -q suffixed "$caseDir/log.okApp.fine"
+rm -f "$caseDir/log.okApp"
+inCase "runApplication '$fakeBin/okApp' byPath" > /dev/null
+check "path application writes log.okApp" grep -q byPath "$caseDir/log.okApp"
+
+# runApplication: failure stops the calling script with exit 1 and the log tail
+status=0
+out=$(inCase 'runApplication failApp; echo SHOULD_NOT_BE_REACHED') || status=$?
+check "failing application makes the script exit 1" test "$status" -eq 1
+check "failure does not continue the script" lacks "$out" SHOULD_NOT_BE_REACHED
+check "failure shows the last line of the log" contains "$out" "failApp line 30"
+check "failure shows 20 lines of the log (line 11)" contains "$out" "failApp line 11"
+check "failure shows only the last 20 lines (not line 10)" lacksLine "$out" "    failApp line 10"
+check "failure message names the application and the status" contains "$out" "failApp failed"
+check "the failing run left log.failApp" test -f "$caseDir/log.failApp"
+status=0
+out=$(inCase 'set -e; runApplication failApp; echo SHOULD_NOT_BE_REACHED') || status=$?
+check "a failed run is re-run, not skipped" contains "$out" "failApp failed last time on $caseDir: re-running"
+check "failure exits 1 also under set -e" test "$status" -eq 1
+check "failure under set -e shows the log tail" contains "$out" "failApp line 30"
+check "the failure mark is not repeated in the log" test "$(grep -c 'FAILED' "$caseDir/log.failApp")" -eq 1
+status=0
+out=$(inCase 'runApplication noSuchApp; echo SHOULD_NOT_BE_REACHED') || status=$?
+check "missing application: exit 1" test "$status" -eq 1
+check "missing application: message" contains "$out" "'noSuchApp' not found"
+
+# runPython
+cat > "$caseDir/plotThing.py" <<'EOF'
+import sys
+import numpy
+print("python ok", sys.executable, numpy.__name__, *sys.argv[1:])
+EOF
+cat > "$caseDir/badScript.py" <<'EOF'
+raise SystemExit("bad script failed on purpose")
+EOF
+if [ -x /usr/bin/python3 ]; then
+    out=$(inCase 'runPython plotThing.py x1; echo rc=$?')
+    check "runPython returns 0" contains "$out" "rc=0"
+    check "runPython writes log.plotThing using /usr/bin/python3 with numpy" \
+        grep -q "python ok /usr/bin/python3 numpy x1" "$caseDir/log.plotThing"
+    out=$(inCase 'runPython plotThing.py x2')
+    check "second runPython is skipped" contains "$out" "plotThing already run on"
+    status=0
+    out=$(inCase 'runPython badScript.py; echo SHOULD_NOT_BE_REACHED') || status=$?
+    check "failing Python script exits 1" test "$status" -eq 1
+    check "failing Python script shows the log tail" contains "$out" "bad script failed on purpose"
+    check "failing Python script stops the script" lacks "$out" SHOULD_NOT_BE_REACHED
+else
+    failed "/usr/bin/python3 missing: run etc/bootstrap"
+fi
+out=$(cd "$caseDir" && SPH_BIN="$fakeBin" SPH_PYTHON="$fakeBin/okApp" \
+      bash -c ". '$srcDir/etc/RunFunctions'; runPython -s alt plotThing.py y" 2>&1)
+check "SPH_PYTHON is overridable" grep -q "okApp stdout plotThing.py y" "$caseDir/log.plotThing.alt"
+
+# isTest / isPaper
+out=$(inCase 'isTest a -test b && echo T1; isTest a b || echo F1; isTest && echo BAD; isTest -testing || echo F2;
+              isPaper -paper && echo P1; isPaper -test || echo F3')
+for w in T1 F1 F2 P1 F3; do
+    check "isTest/isPaper case $w" contains "$out" "$w"
+done
+check "isTest with no arguments is false" lacks "$out" BAD
+
+# getApplication: sed fallback (no sphDictionary in SPH_BIN)
+out=$(inCase 'getApplication')
+check "getApplication (fallback) prints twoPhaseSph" test "$out" = "twoPhaseSph"
+status=0
+out=$(cd "$tmp" && SPH_BIN="$fakeBin" bash -c ". '$srcDir/etc/RunFunctions'; getApplication" 2>&1) || status=$?
+check "getApplication without system/controlDict fails" test "$status" -ne 0
+
+# With the real sphDictionary, when it has been built
+if [ -x "$binDir/sphDictionary" ]; then
+    out=$(cd "$caseDir" && SPH_BIN="$binDir" bash -c ". '$srcDir/etc/RunFunctions'; getApplication" 2>/dev/null)
+    check "getApplication (sphDictionary) prints twoPhaseSph" test "$out" = "twoPhaseSph"
+    cp "$caseDir/system/controlDict" "$tmp/controlDict.copy"
+    (cd "$tmp" && SPH_BIN="$binDir" bash -c ". '$srcDir/etc/RunFunctions'; setDictEntry controlDict.copy endTime 2.5") \
+        > /dev/null 2>&1 || true
+    check "setDictEntry sets a value (sphDictionary)" grep -Eq '^endTime[[:space:]]+2\.5;' "$tmp/controlDict.copy"
+    check "setDictEntry keeps comments" grep -q "// the solver" "$tmp/controlDict.copy"
+else
+    echo "NOTE: $binDir/sphDictionary not built; sphDictionary paths of getApplication/setDictEntry not tested"
+fi
+status=0
+out=$(inCase 'setDictEntry system/controlDict endTime 3; echo SHOULD_NOT_BE_REACHED') || status=$?
+check "setDictEntry without sphDictionary exits 1" test "$status" -eq 1
+check "setDictEntry without sphDictionary says so" contains "$out" "sphDictionary not found"
+
+#------------------------------------------------------------------------------
+# CleanFunctions
+mkdir -p "$caseDir"/{0,0.5,1e-03,10,0.orig,VTK,postProcessing/probes/0,processor0,constant/polyMesh}
+touch "$caseDir/0/particles.h5" "$caseDir/0.5/particles.h5" "$caseDir/VTK/particles.vtu.series" \
+      "$caseDir/postProcessing/probes/0/p" "$caseDir/log.seedParticles" "$caseDir/pressure.png" \
+      "$caseDir/constant/geometry/tank.msh" "$caseDir/0.orig/keep" "$caseDir/Allrun" "$caseDir/notes.txt"
+(cd "$caseDir" && bash -c ". '$srcDir/etc/CleanFunctions'; cleanCase")
+for gone in 0 0.5 1e-03 10 VTK postProcessing processor0 log.okApp log.okApp.fine log.seedParticles \
+            log.plotThing pressure.png constant/geometry/tank.msh; do
+    check "cleanCase removes $gone" test ! -e "$caseDir/$gone"
+done
+for kept in system/controlDict constant/g constant/geometry/tank.geo constant/polyMesh 0.orig/keep \
+            Allrun notes.txt plotThing.py; do
+    check "cleanCase keeps $kept" test -e "$caseDir/$kept"
+done
+
+mkdir -p "$caseDir/2" && touch "$caseDir/log.x"
+(cd "$tmp" && bash -c "set -euo pipefail; . '$srcDir/etc/CleanFunctions'; cleanCase case")
+check "cleanCase <dir> works from elsewhere and under set -euo pipefail" \
+    bash -c "[ ! -e '$caseDir/2' ] && [ ! -e '$caseDir/log.x' ] && [ -d '$caseDir/system' ]"
+touch "$caseDir/log.y"
+(cd "$caseDir" && bash -c ". '$srcDir/etc/CleanFunctions'; cleanApplicationLogs")
+check "cleanApplicationLogs removes log.*" test ! -e "$caseDir/log.y"
+mkdir -p "$tmp/notACase/0" && touch "$tmp/notACase/log.z"
+status=0
+(cd "$tmp/notACase" && bash -c ". '$srcDir/etc/CleanFunctions'; cleanCase" 2> /dev/null) || status=$?
+check "cleanCase refuses a directory without system/" \
+    bash -c "[ $status -ne 0 ] && [ -d '$tmp/notACase/0' ] && [ -f '$tmp/notACase/log.z' ]"
+out=$(cd "$caseDir" && bash -c "shopt -u nullglob; . '$srcDir/etc/CleanFunctions'; cleanCase; shopt -q nullglob && echo LEAK || echo clean")
+check "cleanCase does not change the caller's shell options" test "$out" = "clean"
+
+#------------------------------------------------------------------------------
+# bootstrap (check mode only) and the top-level scripts' arguments
+check "etc/bootstrap is executable" test -x "$srcDir/etc/bootstrap"
+check "etc/bootstrap -help exits 0" bash -c "'$srcDir/etc/bootstrap' -help > /dev/null"
+status=0; "$srcDir/etc/bootstrap" -nonsense > /dev/null 2>&1 || status=$?
+check "etc/bootstrap unknown option exits 2" test "$status" -eq 2
+status=0; out=$(cd "$tmp" && "$srcDir/etc/bootstrap" -check 2>&1) || status=$?
+check "etc/bootstrap -check exits 0 on this (bootstrapped) machine: $out" test "$status" -eq 0
+check "etc/bootstrap -check says all present" contains "$out" "bootstrap: all dependencies present"
+status=0
+out=$(SPH_BOOTSTRAP_PACKAGES="sph-no-such-package" "$srcDir/etc/bootstrap" -check 2>&1) || status=$?
+check "etc/bootstrap -check exits 1 on a missing package" test "$status" -eq 1
+check "etc/bootstrap -check names the missing package" contains "$out" "missing Debian packages: sph-no-such-package"
+status=0
+out=$(SPH_PYTHON="$fakeBin/failApp" "$srcDir/etc/bootstrap" -check 2>&1) || status=$?
+check "etc/bootstrap -check fails when the Python lacks the modules" test "$status" -eq 1
+check "etc/bootstrap names the modules the Python lacks" contains "$out" "cannot import numpy"
+
+check "Allrun is executable" test -x "$srcDir/Allrun"
+out=$(cd "$tmp" && "$srcDir/Allrun" -help)
+check "Allrun -help exits 0 and prints usage (from any dir)" contains "$out" "-test"
+status=0; (cd "$tmp" && "$srcDir/Allrun" -bogus > /dev/null 2>&1) || status=$?
+check "Allrun unknown option exits 2" test "$status" -eq 2
+status=0; "$srcDir/Allrun" -label > /dev/null 2>&1 || status=$?
+check "Allrun -label without a value exits 2" test "$status" -eq 2
+check ".ci/run calls exactly ./Allrun -test" grep -qx './Allrun -test' "$srcDir/.ci/run"
+
+for f in Allrun .ci/run etc/bootstrap etc/RunFunctions etc/CleanFunctions; do
+    check "bash -n $f" bash -n "$srcDir/$f"
+done
+if command -v shellcheck > /dev/null 2>&1; then
+    check "shellcheck clean (warnings and errors)" shellcheck -S warning "$srcDir/Allrun" "$srcDir/.ci/run" "$srcDir/etc/bootstrap" \
+        "$srcDir/etc/RunFunctions" "$srcDir/etc/CleanFunctions" "$srcDir/tests/cli/allrunScripts.sh"
+fi
+
+echo
+if [ "$nFail" -ne 0 ]; then
+    echo "allrunScripts: $nFail check(s) FAILED" >&2
+    exit 1
+fi
+echo "allrunScripts: all checks passed"

@@ -1,0 +1,168 @@
+#!/bin/bash
+# CLI test of makeBoundaryParticles: -help, bad command lines, missing and
+# broken dictionaries, and a small real case (1 m x 1 m tank, dx = 0.02,
+# 3 layers) checked with h5py: counts per layer (the fluid lattice continued
+# through the walls, full corner blocks), unit normals into the tank, foot
+# points on the walls, fluid kept, -removeOverlap.
+# Usage: bash makeBoundaryParticles.sh <binDir> <sourceDir>
+set -euo pipefail
+bin=$1
+src=$2
+py=/usr/bin/python3
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+
+fail() { echo "FAIL: $*" >&2; exit 1; }
+expect() {
+    local want=$1 pattern=$2; shift 2
+    local rc=0
+    "$@" >"$tmp/out" 2>"$tmp/err" || rc=$?
+    [ "$rc" -eq "$want" ] || { cat "$tmp/err" >&2; fail "'$*' exited $rc, expected $want"; }
+    if [ -n "$pattern" ] && ! grep -qE -- "$pattern" "$tmp/err"; then
+        cat "$tmp/err" >&2; fail "'$*': stderr does not match '$pattern'"
+    fi
+}
+
+"$bin/makeBoundaryParticles" -help >"$tmp/help" || fail "-help exited $?"
+grep -q "makeBoundaryParticles" "$tmp/help" || fail "-help does not name the application"
+grep -q "system/boundaryDict" "$tmp/help" || fail "-help does not describe system/boundaryDict"
+grep -q -- "-removeOverlap" "$tmp/help" || fail "-help does not list -removeOverlap"
+expect 2 "noSuchOption" "$bin/makeBoundaryParticles" -noSuchOption
+
+c=$tmp/tank
+mkdir -p "$c/system" "$c/constant/geometry"
+cp "$src/tutorials/resources/geometry/hydrostaticTank.geo" "$c/constant/geometry/tank.geo"
+cat >"$c/system/sphSchemes" <<'DICT'
+particleSpacing 0.02;
+hByDx 1.3;
+DICT
+cat >"$c/constant/phaseProperties" <<'DICT'
+phases (water);
+backgroundPressure 0;
+water { rho0 1000; gamma 7; c0 30; }
+DICT
+echo 'value (0 -9.81);' >"$c/constant/g"
+
+expect 1 "system/boundaryDict" "$bin/makeBoundaryParticles" -case "$c"     # missing dictionary
+
+cat >"$c/system/boundaryDict" <<'DICT'
+geometry "constant/geometry/tank.geo";
+patches
+{
+    tank { curves (walls; type wall; fluidSide inside; }
+}
+DICT
+expect 1 "boundaryDict:[0-9]+" "$bin/makeBoundaryParticles" -case "$c"    # malformed list
+
+cat >"$c/system/boundaryDict" <<'DICT'
+geometry "constant/geometry/tank.geo";
+patches
+{
+    tank { curves (wals); type wall; fluidSide inside; }
+}
+DICT
+expect 1 "boundaryDict:4.*'wals'.*walls" "$bin/makeBoundaryParticles" -case "$c"   # unknown curve
+
+cat >"$c/system/boundaryDict" <<'DICT'
+geometry "constant/geometry/tank.geo";
+patches
+{
+    tank { curves (walls); type wall; fluidSide inward; }
+}
+DICT
+expect 1 "boundaryDict:4.*fluidSide.*inside.*outside.*left.*right" "$bin/makeBoundaryParticles" -case "$c"
+
+cat >"$c/system/boundaryDict" <<'DICT'
+geometry "constant/geometry/tank.geo";
+patches
+{
+    tank { curves (walls); type wall; fluidSide inside; layers 0; }
+}
+DICT
+expect 1 "boundaryDict:4.*layers" "$bin/makeBoundaryParticles" -case "$c"
+
+# the real thing, before the fluid exists (order does not matter)
+cat >"$c/system/boundaryDict" <<'DICT'
+geometry "constant/geometry/tank.geo";
+patches
+{
+    tank { curves (walls); type wall; fluidSide inside; }   // layers: ceil(2 * 1.3) = 3
+}
+DICT
+expect 0 "End" "$bin/makeBoundaryParticles" -case "$c"
+grep -qE "tank +wall +inside +water +3 +636 +204 212 220" "$tmp/err" || { cat "$tmp/err"; fail "summary per layer"; }
+[ ! -s "$tmp/out" ] || fail "makeBoundaryParticles wrote to stdout"
+
+cat >"$c/system/seedDict" <<'DICT'
+geometry "constant/geometry/tank.geo";
+regions { water { surface water; phase water; } }
+DICT
+expect 0 "End" "$bin/seedParticles" -case "$c"
+expect 0 "Keeping 1500 fluid" "$bin/makeBoundaryParticles" -case "$c"
+if grep -q "closer than dx/2" "$tmp/err"; then fail "spurious overlap warning"; fi
+
+"$py" - "$c/0/particles.h5" <<'PY'
+import sys, h5py, numpy as np
+f = h5py.File(sys.argv[1], "r"); P = f["particles"]
+kind = P["kind"][:]
+assert len(kind) == 2136 and (kind[:1500] == 0).all() and (kind[1500:] == 1).all(), np.bincount(kind)
+assert (P["id"][:] == np.arange(2136)).all()
+assert [str(s) for s in f.attrs["groupNames"]] == ["tank"]
+w = kind == 1
+x, y, nx, ny, wx, wy = (P[k][:][w] for k in ("x", "y", "nx", "ny", "wx", "wy"))
+layer, group = P["layer"][:][w], P["group"][:][w]
+assert (group == 0).all()
+assert list(np.bincount(layer)) == [204, 212, 220], np.bincount(layer)
+assert (P["layer"][:][~w] == -1).all() and (P["group"][:][~w] == -1).all()
+# lattice continued: every wall particle on the fluid lattice (i + 1/2) dx
+for v in (x, y):
+    i = v / 0.02 - 0.5
+    assert np.allclose(i, np.round(i), atol=1e-9)
+# outside the tank, normals unit and pointing in, feet on the tank outline
+assert (~((x > 0) & (x < 1) & (y > 0) & (y < 1))).all()
+assert np.allclose(np.hypot(nx, ny), 1.0, atol=1e-12)
+assert ((0.5 - x) * nx + (0.5 - y) * ny > 0).all()
+onWall = (np.isclose(wx, 0) | np.isclose(wx, 1) | np.isclose(wy, 0) | np.isclose(wy, 1))
+assert onWall.all() and (wx >= -1e-12).all() and (wx <= 1 + 1e-12).all()
+assert np.allclose(x + np.hypot(wx - x, wy - y) * nx, wx) and np.allclose(y + np.hypot(wx - x, wy - y) * ny, wy)
+# wall particles start at rest with rho0 and m = rho0 dx^2
+assert np.allclose(P["rho"][:][w], 1000) and np.allclose(P["m"][:][w], 1000 * 0.02**2)
+PY
+
+# -removeOverlap: water that reaches one column into the left wall
+cat >"$c/constant/geometry/wide.geo" <<'GEO'
+Point(1) = {-0.02, 0, 0}; Point(2) = {1, 0, 0}; Point(3) = {1, 0.6, 0}; Point(4) = {-0.02, 0.6, 0};
+Point(5) = {0, 0, 0}; Point(6) = {0, 1, 0}; Point(7) = {1, 1, 0};
+Line(1) = {1, 2}; Line(2) = {2, 3}; Line(3) = {3, 4}; Line(4) = {4, 1};
+Curve Loop(1) = {1, 2, 3, 4}; Plane Surface(1) = {1};
+Line(5) = {5, 2}; Line(6) = {2, 7}; Line(7) = {7, 6}; Line(8) = {6, 5};
+Physical Surface("water") = {1};
+Physical Curve("walls") = {5, 6, 7, 8};
+GEO
+sed -i 's/tank.geo/wide.geo/' "$c/system/seedDict" "$c/system/boundaryDict"
+expect 0 "End" "$bin/seedParticles" -case "$c"
+expect 0 "30 fluid particles are closer than dx/2" "$bin/makeBoundaryParticles" -case "$c"
+grep -q "1530 fluid" "$tmp/err" || fail "overlapping fluid was not kept without -removeOverlap"
+expect 0 "Removed 30 fluid" "$bin/makeBoundaryParticles" -case "$c" -removeOverlap
+"$py" -c "
+import h5py; f = h5py.File('$c/0/particles.h5', 'r'); k = f['particles/kind'][:]
+assert (k == 0).sum() == 1500 and (k == 1).sum() == 636, ((k == 0).sum(), (k == 1).sum())
+"
+
+# fluidSide inside needs a closed curve
+cat >"$c/constant/geometry/open.geo" <<'GEO'
+Point(1) = {0, 0, 0}; Point(2) = {1, 0, 0};
+Line(1) = {1, 2};
+Physical Curve("floor") = {1};
+GEO
+cat >"$c/system/boundaryDict" <<'DICT'
+geometry "constant/geometry/open.geo";
+patches
+{
+    floor { curves floor; type wall; fluidSide inside; }
+}
+DICT
+expect 1 "boundaryDict:4.*fluidSide.*open.*left or right" "$bin/makeBoundaryParticles" -case "$c"
+sed -i 's/fluidSide inside/fluidSide left/' "$c/system/boundaryDict"
+expect 0 "floor +wall +left +water +3 +150" "$bin/makeBoundaryParticles" -case "$c"
+echo "makeBoundaryParticles CLI test passed"

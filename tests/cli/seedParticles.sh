@@ -1,0 +1,149 @@
+#!/bin/bash
+# CLI test of seedParticles: -help, bad command lines, missing and broken
+# dictionaries, and a small real case (1 m x 1 m tank, 0.6 m of water,
+# dx = 0.02) checked with h5py: particle counts, the hydrostatic pressure
+# of the bottom row, walls kept when the fluid is re-seeded.
+# Usage: bash seedParticles.sh <binDir> <sourceDir>
+set -euo pipefail
+bin=$1
+src=$2
+py=/usr/bin/python3
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+
+fail() { echo "FAIL: $*" >&2; exit 1; }
+# expect <status> <stderr pattern> <command...>: run, check exit status and stderr
+expect() {
+    local want=$1 pattern=$2; shift 2
+    local rc=0
+    "$@" >"$tmp/out" 2>"$tmp/err" || rc=$?
+    [ "$rc" -eq "$want" ] || { cat "$tmp/err" >&2; fail "'$*' exited $rc, expected $want"; }
+    if [ -n "$pattern" ] && ! grep -qE -- "$pattern" "$tmp/err"; then
+        cat "$tmp/err" >&2; fail "'$*': stderr does not match '$pattern'"
+    fi
+}
+
+# --- -help and bad command lines
+"$bin/seedParticles" -help >"$tmp/help" || fail "-help exited $?"
+grep -q "seedParticles" "$tmp/help" || fail "-help does not name the application"
+grep -q "system/seedDict" "$tmp/help" || fail "-help does not describe system/seedDict"
+grep -q -- "-dx" "$tmp/help" || fail "-help does not list -dx"
+expect 2 "noSuchOption" "$bin/seedParticles" -noSuchOption
+expect 2 "dx" "$bin/seedParticles" -dx
+
+# --- a case
+c=$tmp/tank
+mkdir -p "$c/system" "$c/constant/geometry"
+cp "$src/tutorials/resources/geometry/hydrostaticTank.geo" "$c/constant/geometry/tank.geo"
+cat >"$c/system/sphSchemes" <<'DICT'
+particleSpacing 0.02;
+hByDx 1.3;
+DICT
+cat >"$c/constant/phaseProperties" <<'DICT'
+phases (water);
+backgroundPressure 0;
+water { rho0 1000; gamma 7; c0 30; }
+DICT
+echo 'value (0 -9.81);' >"$c/constant/g"
+
+expect 1 "system/seedDict" "$bin/seedParticles" -case "$c"          # missing seedDict
+
+cat >"$c/system/seedDict" <<'DICT'
+geometry "constant/geometry/tank.geo";
+regions
+{
+    water { surface water phase water; }
+}
+DICT
+expect 1 "seedDict:4" "$bin/seedParticles" -case "$c"              # malformed (value with two words)
+
+cat >"$c/system/seedDict" <<'DICT'
+geometry "constant/geometry/tank.geo";
+regions
+{
+    water { surface water; phase water;
+}
+DICT
+expect 1 "seedDict:[0-9]+" "$bin/seedParticles" -case "$c"         # unbalanced brace
+
+cat >"$c/system/seedDict" <<'DICT'
+geometry "constant/geometry/tank.geo";
+regions
+{
+    water { surface watr; phase water; }
+}
+DICT
+expect 1 "seedDict:4.*'watr'.*air.*water.*walls" "$bin/seedParticles" -case "$c"   # unknown surface lists names
+
+cat >"$c/system/seedDict" <<'DICT'
+geometry "constant/geometry/tank.geo";
+regions
+{
+    water { surface water; phase water; }
+    again { surface water; phase water; }
+}
+DICT
+expect 1 "'water'.*'again'.*overlap|'again'.*'water'.*overlap" "$bin/seedParticles" -case "$c"
+
+cat >"$c/system/seedDict" <<'DICT'
+geometry "constant/geometry/noSuchFile.geo";
+regions { water { surface water; phase water; } }
+DICT
+expect 1 "seedDict:1.*noSuchFile.geo" "$bin/seedParticles" -case "$c"
+
+cat >"$c/system/seedDict" <<'DICT'
+geometry    "constant/geometry/tank.geo";
+regions
+{
+    water { surface water; phase water; }
+}
+hydrostatic on;
+DICT
+expect 2 "dx" "$bin/seedParticles" -case "$c" -dx -1
+expect 0 "End" "$bin/seedParticles" -case "$c"
+grep -q "1500" "$tmp/err" || fail "summary does not report 1500 particles"
+[ ! -s "$tmp/out" ] || fail "seedParticles wrote to stdout"
+
+# fluid only: 50 x 30 particles, hydrostatic bottom row p = rho0 g (0.6 - dx/2)
+"$py" - "$c/0/particles.h5" <<'PY'
+import sys, h5py, numpy as np
+f = h5py.File(sys.argv[1], "r"); P = f["particles"]
+kind, y, p, rho, m = (P[k][:] for k in ("kind", "y", "p", "rho", "m"))
+assert len(kind) == 1500 and (kind == 0).all(), len(kind)
+assert (P["id"][:] == np.arange(1500)).all()
+assert abs(f.attrs["dx"] - 0.02) < 1e-15 and abs(f.attrs["h"] - 0.026) < 1e-15
+assert [str(s) for s in f.attrs["phaseNames"]] == ["water"], f.attrs["phaseNames"]
+bottom = np.abs(y - 0.01) < 1e-9
+assert bottom.sum() == 50, bottom.sum()
+pb = 1000 * 9.81 * 0.59
+assert np.allclose(p[bottom], pb, rtol=1e-12), p[bottom][:3]
+B = 1000 * 30**2 / 7
+assert np.allclose(rho[bottom], 1000 * (1 + pb / B)**(1 / 7), rtol=1e-12)
+assert np.allclose(m, rho * 0.02**2, rtol=1e-14)
+top = np.abs(y - 0.59) < 1e-9
+assert np.allclose(p[top], 1000 * 9.81 * 0.01, rtol=1e-12)
+PY
+
+# walls, then re-seed: walls kept, fluid first, ids renumbered
+cat >"$c/system/boundaryDict" <<'DICT'
+geometry "constant/geometry/tank.geo";
+patches { tank { curves (walls); type wall; fluidSide inside; } }
+DICT
+expect 0 "End" "$bin/makeBoundaryParticles" -case "$c"
+expect 0 "Keeping 636 wall" "$bin/seedParticles" -case "$c" -dx 0.02
+"$py" - "$c/0/particles.h5" <<'PY'
+import sys, h5py, numpy as np
+f = h5py.File(sys.argv[1], "r"); P = f["particles"]
+kind = P["kind"][:]
+assert (kind[:1500] == 0).all() and (kind[1500:] == 1).all() and len(kind) == 2136, np.bincount(kind)
+assert (P["id"][:] == np.arange(2136)).all()
+assert [str(s) for s in f.attrs["groupNames"]] == ["tank"]
+PY
+
+# -dx overrides particleSpacing: 20 x 12 particles
+expect 0 "End" "$bin/seedParticles" -case "$c" -dx 0.05
+"$py" -c "
+import h5py; f = h5py.File('$c/0/particles.h5', 'r')
+k = f['particles/kind'][:]; assert (k == 0).sum() == 240, (k == 0).sum(); assert f.attrs['dx'] == 0.05
+"
+echo "seedParticles CLI test passed"

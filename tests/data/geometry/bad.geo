@@ -1,0 +1,3 @@
+// broken on purpose: missing closing brace on line 3
+Point(1) = {0, 0, 0};
+Point(2) = {1, 0, 0;

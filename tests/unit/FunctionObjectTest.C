@@ -1,0 +1,317 @@
+/*---------------------------------------------------------------------------*\
+  Unit tests of the function object machinery (system/functions, the type
+  table, execute control, output tables, -stdout mode) and of the energy
+  and extremes function objects on particle sets with known values.
+\*---------------------------------------------------------------------------*/
+#include "FunctionObject.H"
+#include "Energy.H"
+#include "Extremes.H"
+#include "FunctionObjectBase.H"
+
+#include "Error.H"
+#include "PostProcessingFile.H"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+namespace
+{
+
+namespace fs = std::filesystem;
+using namespace sph;
+
+struct TmpDir
+{
+    fs::path path;
+    TmpDir()
+    {
+        std::string tmpl = (fs::temp_directory_path() / "sphFunctionObjectTest.XXXXXX").string();
+        path = mkdtemp(tmpl.data());
+    }
+    ~TmpDir()
+    {
+        std::error_code ec;
+        fs::remove_all(path, ec);
+    }
+};
+
+SolverData data(const std::string& phaseText = "phases (water); water { rho0 1000; c0 20; }")
+{
+    SolverData d;
+    d.schemes.dx = 0.01;
+    d.schemes.h = 0.013;
+    d.phases = PhaseProperties::fromDictionary(Dictionary::parse(phaseText, "phaseProperties"));
+    return d;
+}
+
+FunctionObjectList build(const std::string& text, const SolverData& d, const fs::path& caseDir,
+                         FunctionObjectOptions o = {})
+{
+    return FunctionObjectList::fromDictionary(Dictionary::parse(text, "system/functions"), caseDir, d, 0.0, o);
+}
+
+std::string errorOf(const std::string& text, const SolverData& d, const fs::path& caseDir,
+                    FunctionObjectOptions o = {})
+{
+    try
+    {
+        build(text, d, caseDir, o);
+    }
+    catch (const FatalError& e)
+    {
+        return e.what();
+    }
+    return "no error";
+}
+
+bool contains(const std::string& s, const std::string& what) { return s.find(what) != std::string::npos; }
+
+} // namespace
+
+
+TEST(FunctionObjectList, TypeTable)
+{
+    EXPECT_EQ(FunctionObjectList::typeNames(),
+              (std::vector<std::string>{"probes", "waveGauges", "energy", "extremes"}));
+}
+
+TEST(FunctionObjectList, UnknownTypeListsTheValidOnes)
+{
+    TmpDir tmp;
+    const auto m = errorOf("front { type extreme; }", data(), tmp.path);
+    for (const auto& t : FunctionObjectList::typeNames()) EXPECT_TRUE(contains(m, t)) << m;
+    EXPECT_TRUE(contains(m, "extreme")) << m;
+    EXPECT_TRUE(contains(m, "system/functions:1")) << m;
+}
+
+TEST(FunctionObjectList, UnknownKeyIsNamed)
+{
+    TmpDir tmp;
+    auto m = errorOf("e\n{\n    type energy;\n    executeIntervall 3;\n}\n", data(), tmp.path);
+    EXPECT_TRUE(contains(m, "executeIntervall")) << m;
+    EXPECT_TRUE(contains(m, "did you mean 'executeInterval'")) << m;
+    EXPECT_TRUE(contains(m, "system/functions:4")) << m;
+    m = errorOf("e { type energy; writeControl timeStep; }", data(), tmp.path);
+    EXPECT_TRUE(contains(m, "writeControl") && contains(m, "executeControl")) << m;
+    m = errorOf("e { type energy; libs (sampling); }", data(), tmp.path);
+    EXPECT_TRUE(contains(m, "libs")) << m;
+    m = errorOf("e { type energy; executeControl runTime; }", data(), tmp.path);
+    EXPECT_TRUE(contains(m, "adjustableRunTime")) << m;
+    m = errorOf("e { type energy; executeControl adjustableRunTime; }", data(), tmp.path);
+    EXPECT_TRUE(contains(m, "executeInterval")) << m;
+    m = errorOf("e { type energy; region fluid; }", data(), tmp.path);
+    EXPECT_TRUE(contains(m, "region")) << m;
+    m = errorOf("notADict 3;", data(), tmp.path);
+    EXPECT_TRUE(contains(m, "notADict") && contains(m, "sub-dictionary")) << m;
+}
+
+TEST(FunctionObjectList, ReadCaseFileSelectionAndDisabled)
+{
+    TmpDir tmp;
+    const SolverData d = data();
+    EXPECT_EQ(FunctionObjectList::read(tmp.path, d, 0.0).size(), 0u) << "no system/functions: none";
+    FunctionObjectOptions only;
+    only.only = "front";
+    EXPECT_THROW(FunctionObjectList::read(tmp.path, d, 0.0, only), FatalError);
+
+    fs::create_directories(tmp.path / "system");
+    std::ofstream(tmp.path / "system" / "functions")
+        << "FoamFile { version 2.0; format ascii; class dictionary; object functions; }\n"
+           "energy { type energy; }\n"
+           "front { type extremes; region none; }\n"
+           "off { type energy; enabled off; }\n";
+    auto all = FunctionObjectList::read(tmp.path, d, 0.25);
+    ASSERT_EQ(all.size(), 2u);
+    EXPECT_EQ(all[0].name(), "energy");
+    EXPECT_EQ(all[1].name(), "front");
+    EXPECT_TRUE(fs::exists(tmp.path / "postProcessing" / "front" / "0.25" / "extremes.dat"));
+    EXPECT_FALSE(fs::exists(tmp.path / "postProcessing" / "off"));
+
+    auto one = FunctionObjectList::read(tmp.path, d, 0.0, only);
+    ASSERT_EQ(one.size(), 1u);
+    EXPECT_EQ(one[0].name(), "front");
+    only.only = "off";   // named explicitly: built although disabled
+    EXPECT_EQ(FunctionObjectList::read(tmp.path, d, 0.0, only).size(), 1u);
+    only.only = "nothing";
+    try
+    {
+        FunctionObjectList::read(tmp.path, d, 0.0, only);
+        FAIL() << "expected an error";
+    }
+    catch (const FatalError& e)
+    {
+        const std::string m = e.what();
+        EXPECT_TRUE(contains(m, "nothing") && contains(m, "energy front off")) << m;
+    }
+}
+
+// timeStep: every executeInterval-th step, never twice for one step;
+// adjustableRunTime: the first step at or after each multiple of the
+// interval; force: always.
+TEST(FunctionObjectList, ExecuteControl)
+{
+    auto control = [](const std::string& text) { return ExecuteControl(Dictionary::parse(text, "f")); };
+    StateInfo info;
+    {
+        auto c = control("type energy; executeInterval 3;");
+        std::vector<std::int64_t> sampled;
+        for (std::int64_t s = 0; s <= 10; ++s)
+        {
+            info.step = s;
+            if (c.due(info, false)) sampled.push_back(s);
+            EXPECT_FALSE(c.due(info, false)) << "twice in step " << s;
+        }
+        EXPECT_EQ(sampled, (std::vector<std::int64_t>{0, 3, 6, 9}));
+        info.step = 10;
+        EXPECT_TRUE(c.due(info, true));
+    }
+    {
+        auto c = control("type energy; executeControl adjustableRunTime; executeInterval 0.01;");
+        std::vector<double> sampled;
+        for (int s = 0; s <= 12; ++s)
+        {
+            info.time = 0.003 * s;
+            info.step = s;
+            if (c.due(info, false)) sampled.push_back(info.time);
+        }
+        // multiples 0, 0.01, 0.02, 0.03 reached at 0, 0.012, 0.021, 0.03
+        ASSERT_EQ(sampled.size(), 4u);
+        EXPECT_DOUBLE_EQ(sampled[1], 0.012);
+        EXPECT_DOUBLE_EQ(sampled[2], 0.021);
+        EXPECT_NEAR(sampled[3], 0.03, 1e-15);   // 10 * 0.003 rounds below 0.03: tolerance 1e-6 interval
+    }
+    {
+        auto c = control("type energy;");
+        int n = 0;
+        for (int s = 0; s < 5; ++s)
+        {
+            info.step = s;
+            n += c.due(info, false) ? 1 : 0;
+        }
+        EXPECT_EQ(n, 5) << "default: every step";
+    }
+    EXPECT_THROW(control("type energy; executeInterval 0;"), FatalError);
+}
+
+// Energy of a known set, exact to 1e-12 relative (a handful of products):
+// gravity not along an axis tests the dot product; wall particles excluded.
+TEST(Energy, KnownSetPerPhase)
+{
+    TmpDir tmp;
+    SolverData d = data("phases (water air); water { rho0 1000; c0 20; } air { rho0 1; c0 200; gamma 1.4; }");
+    d.g = {1.5, -9.0};
+    ParticleSet& p = d.p;
+    auto add = [&](double x, double y, double m, double u, double v, ParticleKind k, int ph) {
+        const std::size_t i = p.push(x, y, m, 1.0, k, ph);
+        p.u[i] = u;
+        p.v[i] = v;
+    };
+    add(0.1, 0.2, 0.1, 1.0, 2.0, ParticleKind::fluid, 0);
+    add(-0.3, 0.7, 0.2, -0.5, 0.0, ParticleKind::fluid, 0);
+    add(0.4, 1.1, 1e-4, 3.0, -4.0, ParticleKind::fluid, 1);
+    add(5.0, -2.0, 10.0, 7.0, 7.0, ParticleKind::wall, 0);
+    auto l = build("energy { type energy; }", d, tmp.path);
+    l.execute(d, true);
+    const auto& v = dynamic_cast<const Energy&>(l[0]).lastValues();
+    ASSERT_EQ(v.size(), 9u);
+    const double kw = 0.5 * 0.1 * 5.0 + 0.5 * 0.2 * 0.25, ka = 0.5 * 1e-4 * 25.0;
+    const double pw = -0.1 * (1.5 * 0.1 - 9.0 * 0.2) - 0.2 * (1.5 * -0.3 - 9.0 * 0.7);
+    const double pa = -1e-4 * (1.5 * 0.4 - 9.0 * 1.1);
+    const std::vector<double> expected = {kw + ka, pw + pa, kw + ka + pw + pa, kw, pw, kw + pw, ka, pa, ka + pa};
+    for (std::size_t k = 0; k < 9; ++k) EXPECT_NEAR(v[k], expected[k], 1e-12 * std::abs(expected[k])) << k;
+
+    l.write();
+    const auto file = readPostProcessingFile(tmp.path / "postProcessing" / "energy" / "0" / "energy.dat");
+    EXPECT_EQ(file.columnNames,
+              (std::vector<std::string>{"Time", "kinetic", "potential", "total", "kinetic_water", "potential_water",
+                                        "total_water", "kinetic_air", "potential_air", "total_air"}));
+    ASSERT_EQ(file.rows.size(), 1u);
+    EXPECT_NEAR(file.rows[0][3], expected[2], 1e-9 * std::abs(expected[2]));   // "%.10g"
+}
+
+TEST(Energy, SinglePhaseHasTotalsOnly)
+{
+    TmpDir tmp;
+    SolverData d = data();
+    d.p.push(0.0, 2.0, 3.0, 1000.0, ParticleKind::fluid, 0);
+    auto l = build("energy { type energy; }", d, tmp.path);
+    l.execute(d, true);
+    const auto& v = dynamic_cast<const Energy&>(l[0]).lastValues();
+    ASSERT_EQ(v.size(), 3u);
+    EXPECT_EQ(v[0], 0.0);
+    EXPECT_NEAR(v[1], 3.0 * 9.81 * 2.0, 1e-12);
+}
+
+// Extremes exact (they are particle coordinates); per phase; NaN when the
+// phase has no particle; wall particles never count.
+TEST(Extremes, ExactPerPhase)
+{
+    TmpDir tmp;
+    SolverData d = data("phases (water air); water { rho0 1000; c0 20; } air { rho0 1; c0 200; gamma 1.4; }");
+    d.p.push(0.1, 0.2, 1, 1000, ParticleKind::fluid, 0);
+    d.p.push(0.7, -0.3, 1, 1000, ParticleKind::fluid, 0);
+    d.p.push(-0.2, 0.9, 1, 1, ParticleKind::fluid, 1);
+    d.p.push(9.0, 9.0, 1, 1000, ParticleKind::wall, 0);
+    auto l = build("all { type extremes; } water { type extremes; phase water; }", d, tmp.path);
+    l.execute(d, true);
+    EXPECT_EQ(dynamic_cast<const Extremes&>(l[0]).lastValues(), (std::vector<double>{-0.2, 0.7, -0.3, 0.9}));
+    EXPECT_EQ(dynamic_cast<const Extremes&>(l[1]).lastValues(), (std::vector<double>{0.1, 0.7, -0.3, 0.2}));
+
+    d.p.phase[0] = d.p.phase[1] = 1;
+    l.execute(d, true);
+    for (double v : dynamic_cast<const Extremes&>(l[1]).lastValues()) EXPECT_TRUE(std::isnan(v));
+    l.write();
+    const auto f = readPostProcessingFile(tmp.path / "postProcessing" / "water" / "0" / "extremes.dat");
+    EXPECT_EQ(f.columnNames, (std::vector<std::string>{"Time", "xMin", "xMax", "yMin", "yMax"}));
+    ASSERT_EQ(f.rows.size(), 2u);
+    EXPECT_TRUE(std::isnan(f.rows[1][1]));
+    EXPECT_TRUE(contains(errorOf("x { type extremes; phase oil; }", d, tmp.path), "oil"));
+}
+
+// -stdout mode: no files; print() writes each table in the file format
+// (readable by readPostProcessingFile), rows of every execution.
+TEST(FunctionObjectList, StdoutMode)
+{
+    TmpDir tmp;
+    SolverData d = data();
+    d.p.push(0.1, 0.2, 1, 1000, ParticleKind::fluid, 0);
+    FunctionObjectOptions o;
+    o.toStdout = true;
+    auto l = build("front { type extremes; }", d, tmp.path, o);
+    l.execute(d, true);
+    d.info.time = 0.5;
+    d.p.x[0] = 0.3;
+    l.execute(d, true);
+    l.write();
+    EXPECT_FALSE(fs::exists(tmp.path / "postProcessing"));
+    std::ostringstream os;
+    l.print(os);
+    const std::string text = os.str();
+    EXPECT_TRUE(contains(text, "# front extremes.dat\n")) << text;
+    const fs::path copy = tmp.path / "copy";
+    std::ofstream(copy) << text;
+    const auto f = readPostProcessingFile(copy);
+    EXPECT_EQ(f.columnNames, (std::vector<std::string>{"Time", "xMin", "xMax", "yMin", "yMax"}));
+    ASSERT_EQ(f.rows.size(), 2u);
+    EXPECT_EQ(f.rows[1], (std::vector<double>{0.5, 0.3, 0.3, 0.2, 0.2}));
+}
+
+// The annotated dictionary etc/caseDicts/annotated/functions is valid: every
+// entry builds (so the documentation cannot drift from the code).
+TEST(FunctionObjectList, AnnotatedDictionaryBuilds)
+{
+    TmpDir tmp;
+    const SolverData d = data();
+    const auto dict = Dictionary::read(fs::path(SPH_SOURCE_DIR) / "etc" / "caseDicts" / "annotated" / "functions");
+    auto l = FunctionObjectList::fromDictionary(dict, tmp.path, d, 0.0);
+    EXPECT_EQ(l.size(), 4u);
+    std::vector<std::string> types;
+    for (const auto& k : dict.keys()) types.push_back(dict.subDict(k).get<std::string>("type"));
+    EXPECT_EQ(types, FunctionObjectList::typeNames()) << "the annotated file shows every type, in table order";
+}

@@ -1,0 +1,113 @@
+// The solver on a small tank built without gmsh: a still-water column stays
+// hydrostatic with both boundary treatments, and a restart from a state file
+// continues bitwise as an uninterrupted run.
+#include "StateFile.H"
+#include "TankFixture.H"
+
+#include <gtest/gtest.h>
+#include <filesystem>
+
+using namespace sph;
+
+namespace
+{
+
+double run(SphSolver& s, double tEnd)
+{
+    while (s.time() < tEnd - 1e-12)
+    {
+        const double dt = std::min(s.maxDeltaT(0.3), tEnd - s.time());
+        s.step(dt);
+    }
+    return s.time();
+}
+
+// Mean pressure of the layer-0 bottom wall particles away from the corners
+double bottomWallPressure(const SphSolver& s, double W)
+{
+    const auto& P = s.particles();
+    double sum = 0; int n = 0;
+    for (std::size_t i = 0; i < P.size(); ++i)
+        if (P.kind[i] != 0 && P.layer[i] == 0 && P.ny[i] > 0.99 && P.x[i] > 0.25 * W && P.x[i] < 0.75 * W)
+        { sum += P.p[i] - P.rho[i] * 9.81 * (P.wy[i] - P.y[i]) ; ++n; }
+    return sum / n;
+}
+
+double maxFluidSpeed(const SphSolver& s)
+{
+    const auto& P = s.particles();
+    double m = 0;
+    for (std::size_t i = 0; i < P.size(); ++i) if (P.kind[i] == 0) m = std::max(m, std::hypot(P.u[i], P.v[i]));
+    return m;
+}
+
+} // namespace
+
+TEST(Solver, StillWaterStaysHydrostaticPressureInterpolation)
+{
+    SphSolver s = sphtest::makeTankSolver(0.02, BoundaryType::pressureInterpolation);
+    run(s, 1.0);
+    const double H = 0.3, ref = 1000 * 9.81 * H;
+    // 2 %: the tolerance for the hydrostatic test; after 1 s the
+    // initial acoustic transient (c0 = 25 m/s, ~40 wall reflections) has decayed
+    EXPECT_NEAR(bottomWallPressure(s, 0.4) / ref, 1.0, 0.02);
+    // spurious speeds below 2 % of sqrt(g H)
+    EXPECT_LT(maxFluidSpeed(s), 0.02 * std::sqrt(9.81 * H));
+}
+
+TEST(Solver, StillWaterStaysPutDynamicBoundary)
+{
+    SphSolver s = sphtest::makeTankSolver(0.02, BoundaryType::dynamic);
+    run(s, 1.0);
+    // the dynamic boundary holds the water, no particle below the wall surface,
+    // spurious speeds below 5 % of sqrt(gH) (it is the noisier treatment)
+    const auto& P = s.particles();
+    for (std::size_t i = 0; i < P.size(); ++i)
+        if (P.kind[i] == 0) { ASSERT_GT(P.y[i], 0.0); ASSERT_GT(P.x[i], 0.0); ASSERT_LT(P.x[i], 0.4); }
+    EXPECT_LT(maxFluidSpeed(s), 0.05 * std::sqrt(9.81 * 0.3));
+}
+
+TEST(Solver, RestartIsBitwiseIdentical)
+{
+    const auto dir = std::filesystem::temp_directory_path() / "sphRestartTest";
+    std::filesystem::create_directories(dir);
+    SphSolver a = sphtest::makeTankSolver(0.03, BoundaryType::pressureInterpolation);
+    SphSolver b = sphtest::makeTankSolver(0.03, BoundaryType::pressureInterpolation);
+    // 45 steps: crosses two MLS re-initialisations (every 20)
+    for (int i = 0; i < 25; ++i) { a.step(a.maxDeltaT(0.3)); b.step(b.maxDeltaT(0.3)); }
+    writeState(dir / "particles.h5", b.particles(), b.info());
+    ParticleSet p; StateInfo info;
+    readState(dir / "particles.h5", p, info);
+    SphSchemes s = a.data().schemes;
+    SphSolver c(std::move(p), info, s, a.data().phases, a.data().g);
+    for (int i = 0; i < 20; ++i) { a.step(a.maxDeltaT(0.3)); c.step(c.maxDeltaT(0.3)); }
+    ASSERT_EQ(a.particles().size(), c.particles().size());
+    EXPECT_EQ(a.time(), c.time());
+    const auto& A = a.particles(); const auto& C = c.particles();
+    for (std::size_t i = 0; i < A.size(); ++i)
+    {
+        ASSERT_EQ(A.id[i], C.id[i]);
+        ASSERT_EQ(A.x[i], C.x[i]); ASSERT_EQ(A.y[i], C.y[i]);
+        ASSERT_EQ(A.u[i], C.u[i]); ASSERT_EQ(A.v[i], C.v[i]);
+        ASSERT_EQ(A.rho[i], C.rho[i]); ASSERT_EQ(A.p[i], C.p[i]);
+    }
+    std::filesystem::remove_all(dir);
+}
+
+TEST(Solver, DivergenceNamesStepTimeAndParticle)
+{
+    SphSolver s = sphtest::makeTankSolver(0.03, BoundaryType::pressureInterpolation);
+    // a time step 1000x the CFL limit blows the column up
+    try
+    {
+        for (int i = 0; i < 200; ++i) s.step(1000 * s.maxDeltaT(0.3));
+        FAIL() << "no divergence detected";
+    }
+    catch (const DivergenceError& e)
+    {
+        const std::string m = e.what();
+        EXPECT_NE(m.find("step"), std::string::npos) << m;
+        EXPECT_NE(m.find("particle id"), std::string::npos) << m;
+        EXPECT_NE(m.find("last written time"), std::string::npos) << m;
+    }
+}

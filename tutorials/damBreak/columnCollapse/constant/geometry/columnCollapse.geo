@@ -1,0 +1,1 @@
+../../../../resources/geometry/columnCollapse.geo

@@ -1,0 +1,99 @@
+"""damBreak/zhou1999: gauges H1, H2 and the wall pressure against Zhou et al. (1999).
+
+Time origin of the digitised experiment: the dam is released at t_raw = 3.40 s,
+so t* = (t_raw - 3.40) sqrt(g/H), H = 0.6 m (see tests/data/damBreak/README.md).
+Errors written to postProcessing/validation.dat:
+  h1RmsError, h2RmsError   RMS of (h_sph - h_exp)/H over the stable stage the paper
+                           names (gauge 1: t* 3.0-5.5, gauge 2: t* 2.3-6.3), within
+                           the simulated time
+  p1PeakRatio              first impact peak (t* 2.4-3.6) / measured peak 0.684 rho g H
+                           (the SPH signal low-passed over 0.01 s first)
+Plots: zhou1999Gauges.png, zhou1999Snapshots.png (the paper's instants, nearest
+written times).
+"""
+import os
+import sys
+
+import h5py
+import numpy as np
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "resources", "python"))
+import sphtools  # noqa: E402
+
+H, G, RHO = 0.6, 9.81, 1000.0
+TS = np.sqrt(H / G)        # 0.2473 s
+T_RELEASE = 3.40
+dx = float(sphtools.dictionary_value(".", "system/sphSchemes.variant", "particleSpacing")
+           or sphtools.dictionary_value(".", "system/sphSchemes", "particleSpacing"))
+
+_, gauges = sphtools.postprocessing(".", "gauges", "height")
+_, pw = sphtools.postprocessing(".", "wallPressure", "p")
+ts = gauges[:, 0] / TS
+h1, h2 = gauges[:, 1] / H, gauges[:, 2] / H
+tp = pw[:, 0] / TS
+p = np.nan_to_num(pw[:, 1], nan=0.0) / (RHO * G * H)
+
+def experiment(name):
+    d = sphtools.read_csv(name)
+    return (d[:, 0] - T_RELEASE) / TS, d[:, 1]
+
+e1t, e1 = experiment("damBreak/zhou1999_h1_raw.csv")
+e2t, e2 = experiment("damBreak/zhou1999_h2_raw.csv")
+ept, ep = experiment("damBreak/zhou1999_p2_raw.csv")
+
+
+def rms(te, he, lo, hi):
+    hi = min(hi, ts.max())
+    sel = (te >= lo) & (te <= hi)
+    if not sel.any():
+        return float("nan")
+    return float(np.sqrt(np.mean((np.interp(te[sel], ts, h1 if te is e1t else h2) - he[sel] / H) ** 2)))
+
+
+h1_rms = rms(e1t, e1, 3.0, 5.5)
+h2_rms = rms(e2t, e2, 2.3, 6.3)
+# low-pass the SPH pressure with a 0.01 s running mean before taking the peak
+win = max(1, int(round(0.01 / max(np.median(np.diff(pw[:, 0])), 1e-9))))
+ps = np.convolve(p, np.ones(win) / win, mode="same")
+sel = (tp >= 2.4) & (tp <= 3.6)
+p1_ratio = float(ps[sel].max() / 0.684) if sel.any() else float("nan")
+
+plt = sphtools.matplotlib_pyplot()
+fig, ax = plt.subplots(3, 1, figsize=(9, 10), sharex=True)
+ax[0].plot(ts, h1, "b-", label="twoPhaseSph (single phase)")
+ax[0].plot(e1t, e1 / H, "k.", ms=3, label="Zhou et al. (1999)")
+ax[0].set_ylabel("H1: h / H"); ax[0].set_title(f"gauge 1 (x = 2.725 m): RMS error t* 3-5.5 = {h1_rms:.3f} H")
+ax[1].plot(ts, h2, "b-"); ax[1].plot(e2t, e2 / H, "k.", ms=3)
+ax[1].set_ylabel("H2: h / H"); ax[1].set_title(f"gauge 2 (x = 2.228 m): RMS error t* 2.3-6.3 = {h2_rms:.3f} H")
+ax[2].plot(tp, p, "b-", lw=0.5, alpha=0.5, label="raw")
+ax[2].plot(tp, ps, "b-", label="0.01 s running mean")
+ax[2].plot(ept, ep / (RHO * G * H), "k.", ms=3, label="Zhou et al. (1999)")
+ax[2].set_ylabel(r"$p / \rho g H$"); ax[2].set_title(f"right wall, y = 0.16 m: first peak / measured = {p1_ratio:.2f}")
+ax[2].set_xlabel(r"$t\sqrt{g/H}$")
+for a in ax:
+    a.grid(alpha=0.3); a.legend(fontsize=8); a.set_xlim(0, 8)
+fig.tight_layout()
+fig.savefig("zhou1999Gauges.png", dpi=120)
+
+# snapshots at the paper's instants (Fig. 9), nearest written time
+times = sorted((float(d), d) for d in os.listdir(".") if os.path.isfile(os.path.join(d, "particles.h5")))
+fig, ax = plt.subplots(2, 2, figsize=(12, 7))
+for a, tstar in zip(ax.flat, (5.5, 6.12, 6.5, 7.5)):
+    tv, name = min(times, key=lambda x: abs(x[0] - tstar * TS))
+    f = h5py.File(os.path.join(name, "particles.h5"), "r")
+    fl = f["particles/kind"][:] == 0
+    sc = a.scatter(f["particles/x"][:][fl], f["particles/y"][:][fl], c=f["particles/p"][:][fl], s=1, cmap="jet",
+                   vmin=0, vmax=RHO * G * H)
+    a.set_title(f"t sqrt(g/H) = {tv / TS:.2f} (paper: {tstar})"); a.set_aspect("equal")
+    a.set_xlim(0, 3.22); a.set_ylim(0, 1.0)
+fig.colorbar(sc, ax=ax, label="p [Pa]")
+fig.savefig("zhou1999Snapshots.png", dpi=110)
+
+run = sphtools.run_summary(".")
+path = sphtools.write_validation(".", {
+    "case": "damBreak/zhou1999", "dx": dx, "particles": run["particles"], "steps": run["steps"],
+    "wallTime": run["wallTime"], "particleStepsPerSecond": run["particleStepsPerSecond"],
+    "threads": run["threads"], "h1RmsError": h1_rms, "h2RmsError": h2_rms, "p1PeakRatio": p1_ratio,
+    "tStarMax": float(ts.max()),
+})
+print("wrote zhou1999Gauges.png, zhou1999Snapshots.png and", path)

@@ -1,0 +1,176 @@
+/*---------------------------------------------------------------------------*\
+Application
+    makeBoundaryParticles
+
+Description
+    Make the wall and body particles of a case from the physical curves of
+    its gmsh geometry: for every patch of system/boundaryDict, `layers`
+    layers of particles on the solid side of its curves at distances
+    (k + 1/2) dx, spaced dx along them (the fluid lattice continued through
+    the wall, with full corner blocks at right-angle corners and arcs at
+    other convex corners). Each particle stores its layer, its foot point
+    on the curve and the unit normal into the fluid; it starts with the
+    density rho0 of its phase, p = chi (background pressure), m = rho0 dx^2.
+
+    The particles are written to 0/particles.h5. If that file exists, its
+    fluid particles (from seedParticles) are kept and its wall and body
+    particles replaced; ids are renumbered 0..N-1, fluid first. Fluid
+    particles closer than dx/2 to a wall particle are reported (and removed
+    with -removeOverlap). A summary (particles per patch and layer) goes to
+    stderr.
+
+Usage
+    makeBoundaryParticles [-case DIR] [-dx VALUE] [-dict FILE]
+                          [-removeOverlap] [-verbose]
+
+    -dx VALUE       particle spacing [m] instead of particleSpacing of
+                    system/sphSchemes
+    -dict FILE      boundary dictionary instead of system/boundaryDict
+                    (relative to the case)
+    -removeOverlap  delete fluid particles closer than dx/2 to a wall
+                    particle
+    -verbose        let gmsh print its messages
+
+    Exit status: 0 success, 1 fatal error (missing or bad dictionary,
+    unknown curve, fluidSide inside/outside on an open curve), 2 bad
+    command line.
+
+Files read
+    system/boundaryDict     geometry file and patches:
+                                geometry "constant/geometry/tank.geo";
+                                patches
+                                {
+                                    tank
+                                    {
+                                        curves    (walls);
+                                        type      wall;    // wall | body
+                                        fluidSide inside;  // inside | outside
+                                                           // | left | right
+                                        // optional: layers 3;
+                                        //   (default ceil(2 h / dx))
+                                        // optional: phase water;
+                                        //   (default the first phase)
+                                    }
+                                }
+    system/sphSchemes       particleSpacing, hByDx
+    constant/phaseProperties  phases (rho0), backgroundPressure
+    <geometry>              .geo, .msh, or any file meshio reads
+    0/particles.h5          if present: its fluid particles
+
+Files written
+    0/particles.h5          wall and body particles (+ the kept fluid)
+
+Examples
+    makeBoundaryParticles
+    seedParticles && makeBoundaryParticles -removeOverlap
+    makeBoundaryParticles -case wedgeEntry -dict system/boundaryDict.fine
+\*---------------------------------------------------------------------------*/
+
+#include "ArgList.H"
+#include "BoundaryParticles.H"
+#include "Dictionary.H"
+#include "Error.H"
+#include "Log.H"
+#include "ParticleSubsets.H"
+#include "PhaseProperties.H"
+#include "SphSchemes.H"
+#include "StateFile.H"
+#include "makeBoundaryParticlesUsage.H"
+
+#include <cmath>
+#include <sstream>
+
+int main(int argc, char** argv)
+{
+    using namespace sph;
+    return runApplication(argc, argv, applicationUsage,
+        {{"dx", "VALUE", "particle spacing [m] (overrides particleSpacing of system/sphSchemes)"},
+         {"dict", "FILE", "boundary dictionary (default system/boundaryDict)"},
+         {"removeOverlap", "", "delete fluid particles closer than dx/2 to a wall particle"},
+         {"verbose", "", "let gmsh print its messages"}},
+        [](const ArgList& args) {
+            printBanner(args.executable(), args);
+            const auto& caseDir = args.caseDir();
+
+            const SphSchemes schemes = SphSchemes::read(caseDir);
+            double dx = schemes.dx;
+            if (args.found("dx"))
+            {
+                dx = args.getOrDefault<double>("dx", 0.0);
+                if (!(dx > 0.0) || !std::isfinite(dx))
+                    throw UsageError("-dx " + args.get("dx") + ": the particle spacing must be a positive number");
+            }
+            const double h = schemes.hByDx * dx;
+            const PhaseProperties phases = PhaseProperties::read(caseDir);
+
+            const auto dictFile = caseDir / args.getOrDefault("dict", "system/boundaryDict");
+            const Dictionary boundaryDict = Dictionary::read(dictFile);
+
+            Info << "Boundary particles from " << dictFile.string() << " with dx = " << dx << " m\n";
+            const BoundaryResult boundary = makeBoundary(boundaryDict, caseDir, phases, dx, h, args.found("verbose"));
+            if (boundary.nCrossPatchClose > 0)
+                warning(std::to_string(boundary.nCrossPatchClose)
+                        + " boundary particles are closer than dx/2 to a particle of another patch");
+
+            // keep the fluid of an existing state file
+            const auto stateFile = caseDir / "0" / "particles.h5";
+            ParticleSet fluid;
+            if (std::filesystem::exists(stateFile))
+            {
+                ParticleSet old;
+                StateInfo oldInfo;
+                readState(stateFile, old, oldInfo);
+                fluid = selectFluid(old, true);
+                if (fluid.size() > 0)
+                {
+                    Info << "Keeping " << fluid.size() << " fluid particles of " << stateFile.string() << '\n';
+                    if (std::abs(oldInfo.dx - dx) > 1e-9 * dx)
+                    {
+                        std::ostringstream os;
+                        os << stateFile.string() << ": its fluid particles were seeded with dx = " << oldInfo.dx
+                           << ", the walls now have dx = " << dx << "; rerun seedParticles";
+                        warning(os.str());
+                    }
+                    const auto close = closerThan(fluid, boundary.walls, 0.5 * dx);
+                    if (!close.empty())
+                    {
+                        if (args.found("removeOverlap"))
+                        {
+                            std::vector<bool> drop(fluid.size(), false);
+                            for (const auto i : close) drop[i] = true;
+                            std::vector<std::size_t> keep;
+                            for (std::size_t i = 0; i < fluid.size(); ++i)
+                                if (!drop[i]) keep.push_back(i);
+                            fluid = subset(fluid, keep);
+                            Info << "Removed " << close.size()
+                                 << " fluid particles closer than dx/2 to a wall particle (-removeOverlap)\n";
+                        }
+                        else
+                        {
+                            warning(std::to_string(close.size())
+                                    + " fluid particles are closer than dx/2 to a wall particle; "
+                                      "fix the geometry or rerun with -removeOverlap to delete them");
+                        }
+                    }
+                }
+            }
+            StateInfo info;
+            info.time = 0.0;
+            info.step = 0;
+            info.dt = 0.0;
+            info.dx = dx;
+            info.h = h;
+            info.phaseNames = phases.names();
+            info.groupNames = boundary.groupNames;
+
+            const ParticleSet all = assemble(fluid, boundary.walls);
+            std::filesystem::create_directories(stateFile.parent_path());
+            writeState(stateFile, all, info);
+
+            Info << '\n';
+            boundary.print(Info);
+            Info << "\nWrote " << all.size() << " particles (" << fluid.size() << " fluid, " << boundary.walls.size()
+                 << " wall/body) to " << stateFile.string() << "\n\nEnd\n";
+            return 0;
+        });
+}

@@ -1,0 +1,143 @@
+/*---------------------------------------------------------------------------*\
+Application
+    seedParticles
+
+Description
+    Fill the physical surfaces of a gmsh geometry with fluid particles, one
+    region per surface and phase, on a square lattice of spacing dx whose
+    nodes lie dx/2 inside the region's bounding box (so a W x H rectangle
+    gets exactly (W/dx)(H/dx) particles and wall layers continue the same
+    lattice). With a hydrostatic start a particle at height y gets
+        p = chi + rho0 |g_y| (freeSurface - y),  rho = rho(p) (Tait EOS),
+    and every particle has the mass rho dx^2 and zero velocity.
+
+    The particles are written to 0/particles.h5. If that file exists, its
+    wall and body particles (from makeBoundaryParticles) are kept and its
+    fluid particles replaced; ids are renumbered 0..N-1, fluid first. A
+    summary (particles, mass and area per region) goes to stderr.
+
+Usage
+    seedParticles [-case DIR] [-dx VALUE] [-dict FILE] [-verbose]
+
+    -dx VALUE   particle spacing [m] instead of particleSpacing of
+                system/sphSchemes (h = hByDx * dx follows)
+    -dict FILE  seeding dictionary instead of system/seedDict (relative
+                to the case)
+    -verbose    let gmsh print its messages
+
+    Exit status: 0 success, 1 fatal error (missing or bad dictionary,
+    unknown surface or phase, overlapping regions), 2 bad command line.
+
+Files read
+    system/seedDict         geometry file and regions:
+                                geometry "constant/geometry/tank.geo";
+                                regions
+                                {
+                                    water { surface water; phase water; }
+                                    // optional per region: freeSurface 0.6;
+                                    //   (default: top of the region)
+                                    //   latticeOrigin (0 0);
+                                }
+                                hydrostatic on;     // default on
+    system/sphSchemes       particleSpacing, hByDx
+    constant/phaseProperties  phases with rho0, gamma, B or c0,
+                            backgroundPressure (chi)
+    constant/g              gravity, value (0 -9.81);
+    <geometry>              .geo, .msh, or any file meshio reads (.vtk,
+                            .vtu, .obj, .stl, ...; converted with
+                            /usr/bin/python3 + meshio)
+    0/particles.h5          if present: its wall and body particles
+
+Files written
+    0/particles.h5          fluid particles (+ the kept walls and bodies)
+
+Examples
+    seedParticles
+    seedParticles -case damBreak -dx 0.005
+    seedParticles && makeBoundaryParticles
+\*---------------------------------------------------------------------------*/
+
+#include "ArgList.H"
+#include "Dictionary.H"
+#include "Error.H"
+#include "FluidSeeding.H"
+#include "Log.H"
+#include "ParticleSubsets.H"
+#include "PhaseProperties.H"
+#include "SphSchemes.H"
+#include "StateFile.H"
+#include "seedParticlesUsage.H"
+
+#include <cmath>
+#include <sstream>
+
+int main(int argc, char** argv)
+{
+    using namespace sph;
+    return runApplication(argc, argv, applicationUsage,
+        {{"dx", "VALUE", "particle spacing [m] (overrides particleSpacing of system/sphSchemes)"},
+         {"dict", "FILE", "seeding dictionary (default system/seedDict)"},
+         {"verbose", "", "let gmsh print its messages"}},
+        [](const ArgList& args) {
+            printBanner(args.executable(), args);
+            const auto& caseDir = args.caseDir();
+
+            const SphSchemes schemes = SphSchemes::read(caseDir);
+            double dx = schemes.dx;
+            if (args.found("dx"))
+            {
+                dx = args.getOrDefault<double>("dx", 0.0);
+                if (!(dx > 0.0) || !std::isfinite(dx))
+                    throw UsageError("-dx " + args.get("dx") + ": the particle spacing must be a positive number");
+            }
+            const double h = schemes.hByDx * dx;
+            const PhaseProperties phases = PhaseProperties::read(caseDir);
+            const Vector2 g = readGravity(caseDir);
+
+            const auto dictFile = caseDir / args.getOrDefault("dict", "system/seedDict");
+            const Dictionary seedDict = Dictionary::read(dictFile);
+
+            Info << "Seeding " << dictFile.string() << " with dx = " << dx << " m\n";
+            const FluidSeedResult seeded = seedFluid(seedDict, caseDir, phases, g, dx, args.found("verbose"));
+
+            // keep the walls and bodies of an existing state file
+            const auto stateFile = caseDir / "0" / "particles.h5";
+            ParticleSet walls;
+            StateInfo info;
+            if (std::filesystem::exists(stateFile))
+            {
+                ParticleSet old;
+                StateInfo oldInfo;
+                readState(stateFile, old, oldInfo);
+                walls = selectFluid(old, false);
+                if (walls.size() > 0)
+                {
+                    info.groupNames = oldInfo.groupNames;
+                    Info << "Keeping " << walls.size() << " wall/body particles of " << stateFile.string() << '\n';
+                    if (std::abs(oldInfo.dx - dx) > 1e-9 * dx)
+                    {
+                        std::ostringstream os;
+                        os << stateFile.string() << ": its wall particles were made with dx = " << oldInfo.dx
+                           << ", the fluid now has dx = " << dx << "; rerun makeBoundaryParticles";
+                        warning(os.str());
+                    }
+                }
+            }
+            info.time = 0.0;
+            info.step = 0;
+            info.dt = 0.0;
+            info.dx = dx;
+            info.h = h;
+            info.phaseNames = phases.names();
+
+            const ParticleSet all = assemble(seeded.fluid, walls);
+            std::filesystem::create_directories(stateFile.parent_path());
+            writeState(stateFile, all, info);
+
+            Info << '\n';
+            seeded.print(Info, dx);
+            Info << "\nWrote " << all.size() << " particles (" << seeded.fluid.size() << " fluid, " << walls.size()
+                 << " wall/body) to " << stateFile.string() << "\n\nEnd\n";
+            return 0;
+        });
+}

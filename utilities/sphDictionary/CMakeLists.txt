@@ -1,0 +1,1 @@
+sph_application(sphDictionary SOURCES main.C LIBS sph::core)

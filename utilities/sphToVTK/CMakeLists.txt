@@ -1,0 +1,1 @@
+sph_application(sphToVTK SOURCES main.C LIBS sph::io sph::core)
