@@ -233,6 +233,9 @@ int runCase(const ArgList& args)
          << (wall > 0 ? n * steps / wall : 0.0) << std::defaultfloat << " particle-steps/s, "
          << std::setprecision(4) << (solver.time() > t0 ? wall / (solver.time() - t0) : 0.0)
          << " wall s per simulated s, " << omp_get_max_threads() << " thread(s)\n";
+    if (solver.wallGuard().active())
+        Info << "Wall penetration guard: " << solver.wallGuard().corrections()
+             << " particle corrections (minWallDistance " << solver.data().schemes.minWallDistance << " dx)\n";
     Info << "End\n";
     return 0;
 }

@@ -105,6 +105,8 @@ TEST(FunctionObjectList, UnknownKeyIsNamed)
     EXPECT_TRUE(contains(m, "adjustableRunTime")) << m;
     m = errorOf("e { type energy; executeControl adjustableRunTime; }", data(), tmp.path);
     EXPECT_TRUE(contains(m, "executeInterval")) << m;
+    m = errorOf("e { type energy; executeInterval 0.001; }", data(), tmp.path);
+    EXPECT_TRUE(contains(m, "counts steps") && contains(m, "adjustableRunTime")) << m;
     m = errorOf("e { type energy; region fluid; }", data(), tmp.path);
     EXPECT_TRUE(contains(m, "region")) << m;
     m = errorOf("notADict 3;", data(), tmp.path);

@@ -19,7 +19,16 @@ ExecuteControl::ExecuteControl(const Dictionary& dict)
     const std::string m = dict.getChoiceOrDefault("executeControl", {"timeStep", "adjustableRunTime"}, "timeStep");
     mode_ = m == "timeStep" ? Mode::timeStep : Mode::adjustableRunTime;
     if (mode_ == Mode::timeStep)
+    {
+        if (dict.found("executeInterval"))
+        {
+            const double v = dict.get<double>("executeInterval");
+            if (v != std::floor(v))
+                dict.fatal("executeInterval", "executeControl timeStep counts steps: give an integer, or use "
+                                              "'executeControl adjustableRunTime;' for an interval in seconds");
+        }
         interval_ = dict.getOrDefaultInRange<int>("executeInterval", 1, 1, std::numeric_limits<int>::max());
+    }
     else
     {
         if (!dict.found("executeInterval"))

@@ -77,7 +77,7 @@ int liquidPhase(const PhaseProperties& phases)
 
 
 WaveGauges::WaveGauges(const std::string& name, const Dictionary& dict, const SolverData& d, const SampleOutput& out)
-:   FunctionObjectBase(name, dict, out, {"gaugeLocations", "x", "yRange", "phase"})
+:   FunctionObjectBase(name, dict, out, {"gaugeLocations", "x", "yRange", "phase", "scan"})
 {
     const bool locs = dict.found("gaugeLocations"), xs = dict.found("x");
     if (locs == xs)
@@ -114,6 +114,7 @@ WaveGauges::WaveGauges(const std::string& name, const Dictionary& dict, const So
         if (!std::isfinite(g.x) || !std::isfinite(g.ymin) || !std::isfinite(g.ymax))
             dict.fatal(locs ? "gaugeLocations" : "x", "gauge positions must be finite");
 
+    fromBottom_ = dict.getChoiceOrDefault("scan", {"fromTop", "fromBottom"}, "fromTop") == "fromBottom";
     phase_ = liquidPhase(d.phases);
     if (dict.found("phase"))
     {
@@ -184,8 +185,31 @@ void WaveGauges::sample(const SolverData& d)
         {
             const auto& g = gauges_[gi];
             const double y0 = g.autoRange ? ylo : g.ymin, y1 = g.autoRange ? yhi : g.ymax;
-            double yPrev = y1, cPrev = colour(g.x, y1);
             double elevation = y0;                       // dry line
+            if (fromBottom_)
+            {
+                // the top of the liquid connected to the gauge's foot: start
+                // half a spacing above y0 (the first particle row over a floor)
+                double yPrev = std::min(y0 + 0.5 * sc.dx, y1), cPrev = colour(g.x, yPrev);
+                if (cPrev >= 0.5)
+                {
+                    elevation = y1;                      // wet up to the top
+                    for (double y = yPrev + dy; y <= y1 + 1e-12 * std::abs(y1); y += dy)
+                    {
+                        const double c = colour(g.x, y);
+                        if (c < 0.5)
+                        {
+                            elevation = yPrev + (cPrev - 0.5) / (cPrev - c) * (y - yPrev);
+                            break;
+                        }
+                        yPrev = y;
+                        cPrev = c;
+                    }
+                }
+                values_[gi] = elevation;
+                continue;
+            }
+            double yPrev = y1, cPrev = colour(g.x, y1);
             if (cPrev >= 0.5)
                 elevation = y1;                          // submerged to the top
             else

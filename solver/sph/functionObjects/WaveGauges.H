@@ -24,6 +24,12 @@
   a detached sheet thicker than about one particle layer is taken as the
   surface, as a real gauge would see it.
 
+  `scan fromBottom;` instead finds the top of the liquid connected to the
+  gauge's foot: from ymin + dx/2 upwards, the first C = 0.5 crossing. It
+  ignores whatever flies above that column (the falling jets of a dam break
+  over a gauge), as a resistance wave probe does whose wetted length starts
+  at the floor; a foot with C < 0.5 gives ymin (dry).
+
   The elevation is absolute (the y coordinate of the surface [m]). A dry
   line (C < 0.5 everywhere) gives ymin; a line submerged up to ymax gives
   ymax. Without a y range the line spans the particles' vertical extent
@@ -35,6 +41,7 @@
           gaugeLocations  ((0.05 0 1.05) (0.5 0 1.05));  // (x ymin ymax) [m]
           // or:  x (0.05 0.5);  yRange (0 1.05);  (yRange optional)
           phase           water;     // default: the liquid (largest rho0)
+          scan            fromTop;   // fromTop (default) | fromBottom
       }
 
   Output postProcessing/<name>/<startTime>/height, one column per gauge:
@@ -72,6 +79,7 @@ protected:
 private:
     std::vector<Gauge> gauges_;
     int phase_ = -1;            //!< phase of the colour function (-1: all fluid)
+    bool fromBottom_ = false;   //!< scan fromBottom: top of the liquid connected to ymin
     SampleTable* table_ = nullptr;
     std::vector<double> values_;
     ParticleSubsetSearch search_;

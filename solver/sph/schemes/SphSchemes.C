@@ -43,14 +43,15 @@ SphSchemes SphSchemes::fromDictionary(const Dictionary& d)
     {
         const Dictionary& b = d.subDict("boundary");
         const std::string t = b.getChoice("type", {"dynamic", "pressureInterpolation"});
+        s.minWallDistance = b.getOrDefaultInRange<double>("minWallDistance", 0.25, 0.0, 0.5);
         if (t == "dynamic")
         {
-            b.checkKeys({"type"});
+            b.checkKeys({"type", "minWallDistance"});
             s.boundary = BoundaryType::dynamic;
         }
         else
         {
-            b.checkKeys({"type", "projectionDistance", "sensorRadius", "layerExtrapolation"});
+            b.checkKeys({"type", "projectionDistance", "sensorRadius", "layerExtrapolation", "minWallDistance"});
             s.boundary = BoundaryType::pressureInterpolation;
             s.projectionDistance = b.getOrDefaultInRange<double>("projectionDistance", 3.0, 0.5, 10.0);
             s.sensorRadius = b.getOrDefaultInRange<double>("sensorRadius", 2.0, 0.1, 10.0);

@@ -43,6 +43,7 @@ struct SphSchemes
     double projectionDistance = 3.0;   //!< d / h  (eq. 15, Fig. 1)
     double sensorRadius = 2.0;         //!< S_sensor half-length / h
     bool layerExtrapolation = true;    //!< hydrostatic continuation to each wall layer
+    double minWallDistance = 0.25;     //!< / dx: WallPenetrationGuard (0: off)
 
     // domain box: a particle leaving it stops the run (escaped particle)
     bool hasDomain = false;

@@ -54,6 +54,7 @@ SphSolver::SphSolver(ParticleSet particles, StateInfo info, SphSchemes schemes,
 
     boundary_ = makeBoundaryTreatment(schemes.boundary);
     boundary_->init(d_);
+    guard_.init(d_);
 }
 
 SphSolver SphSolver::fromCase(const std::filesystem::path& caseDir, ParticleSet p, StateInfo info)
@@ -185,9 +186,7 @@ void SphSolver::integrate(double dt)
     const double ymin = d_.cells.ymin(), ymax = d_.cells.ymax();
     const auto& phases = d_.phases.phases();
     const std::size_t n = P.size();
-    int failed = 0;
-
-    #pragma omp parallel for schedule(static) reduction(max : failed)
+    #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n; ++i)
     {
         if (P.kind[i] != 0)
@@ -201,6 +200,14 @@ void SphSolver::integrate(double dt)
         const double cu = xsph ? d_.xu[i] : 0.0, cv = xsph ? d_.xv[i] : 0.0;
         P.x[i] += (P.u[i] + cu) * dt;                      // eq. (13) + XSPH
         P.y[i] += (P.v[i] + cv) * dt;
+    }
+    guard_.apply(d_, dt);
+
+    int failed = 0;
+    #pragma omp parallel for schedule(static) reduction(max : failed)
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        if (P.kind[i] != 0) continue;
         const double r = P.rho[i] / phases[P.phase[i]].rho0;
         const bool ok = std::isfinite(P.x[i]) && std::isfinite(P.y[i]) && std::isfinite(P.u[i])
                      && std::isfinite(P.v[i]) && P.x[i] >= xmin && P.x[i] <= xmax

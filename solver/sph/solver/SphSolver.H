@@ -20,6 +20,7 @@
 #include "BoundaryTreatment.H"
 #include "Error.H"
 #include "SolverData.H"
+#include "WallPenetrationGuard.H"
 
 #include <filesystem>
 #include <memory>
@@ -39,6 +40,7 @@ class SphSolver
 {
     SolverData d_;
     std::unique_ptr<BoundaryTreatment> boundary_;
+    WallPenetrationGuard guard_;
     std::vector<double> reinitBuf_;
     double densityMin_ = 0.5, densityMax_ = 2.0;   //!< sane range of rho/rho0
 
@@ -72,6 +74,7 @@ public:
     double time() const { return d_.info.time; }
     std::int64_t timeIndex() const { return d_.info.step; }
     const BoundaryTreatment& boundary() const { return *boundary_; }
+    const WallPenetrationGuard& wallGuard() const { return guard_; }
     std::size_t nFluid() const { return d_.nFluid; }
 };
 

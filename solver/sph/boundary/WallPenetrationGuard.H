@@ -1,0 +1,50 @@
+/*---------------------------------------------------------------------------*\
+  twoPhaseSph: WallPenetrationGuard
+
+  A kinematic safeguard beyond the paper: no fluid particle may come closer
+  to a wall surface than minWallDistance (default 0.25 dx; a particle at
+  rest sits 0.5 dx from it). After each position update, a fluid particle
+  found closer than that to the surface element of a first-layer wall
+  particle (foot point f, normal n, length dx) is put back on the minimum
+  distance along n, and its velocity component into the wall is replaced by
+  the wall's (an inelastic collision with the wall).
+
+  Why: neither boundary treatment of Gong et al. (2016) guarantees non-
+  penetration. The dynamic boundary repels through the density its
+  particles build up; the pressure-interpolation boundary gives the wall the
+  fluid's own (hydrostatically projected) pressure, so a particle driven at
+  the wall in an impact (the jet running up the wall of the Zhou et al. dam
+  break) meets no pressure rise and can cross the surface by a fraction of
+  dx. The guard touches only such particles; in calm flow it never acts.
+  `boundary { minWallDistance 0; }` switches it off.
+
+  Serial loop over the wall segments, deterministic; cost ~ one box search
+  per segment.
+\*---------------------------------------------------------------------------*/
+#pragma once
+
+#include "SolverData.H"
+
+#include <cstdint>
+#include <vector>
+
+namespace sph
+{
+
+class WallPenetrationGuard
+{
+    std::vector<std::int64_t> segmentIds_;   //!< ids of the layer-0 wall particles
+    double minDistance_ = 0.0, halfLength_ = 0.0, reach_ = 0.0;
+    std::size_t corrections_ = 0;
+
+public:
+    void init(const SolverData& d);
+    //- Correct positions and velocities after the drift of a step of length
+    //  dt (the cell list is that of the step's start)
+    void apply(SolverData& d, double dt);
+    bool active() const { return minDistance_ > 0.0 && !segmentIds_.empty(); }
+    //- Total number of corrections made so far
+    std::size_t corrections() const { return corrections_; }
+};
+
+} // namespace sph

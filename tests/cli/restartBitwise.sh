@@ -1,0 +1,96 @@
+#!/bin/bash
+# Restart test of twoPhaseSph: tutorials/hydrostatic/tank at dx = 0.05 run
+#   A: straight through to 0.1 s (writeInterval 0.05), and
+#   B: to 0.05 s, then restarted (startFrom latestTime, the tutorial's
+#      setting) with endTime 0.1,
+# must give bitwise identical 0.1/particles.h5: every dataset under
+# /particles (x y u v rho p ax ay drho m ... id) equal as raw arrays, and
+# the root attributes time, step and dt equal. Done with 1 OpenMP thread
+# and again with 2 threads (A and B with the same count: results are
+# deterministic for a given thread count, DESIGN.md section 5).
+# Usage: bash restartBitwise.sh <binDir> <sourceDir>
+set -euo pipefail
+bin=$1
+src=$2
+py=/usr/bin/python3          # Debian python with numpy, h5py (not pyenv's)
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+
+fail() { echo "FAIL: $*" >&2; exit 1; }
+# run <log> <command...>: exit status 0, empty stdout, log ends with End
+run() {
+    local log=$1; shift
+    local rc=0
+    "$@" >"$log.out" 2>"$log" || rc=$?
+    [ "$rc" -eq 0 ] || { tail -20 "$log" >&2; fail "'$*' exited $rc"; }
+    [ ! -s "$log.out" ] || fail "'$*' wrote to stdout"
+    [ "$(tail -n 1 "$log")" = "End" ] || { tail -5 "$log" >&2; fail "'$*': log does not end with End"; }
+}
+
+# the tutorial's inputs, seeded once at dx = 0.05 (-L: the geometry link becomes a file)
+base=$tmp/base
+mkdir -p "$base"
+cp -rL "$src/tutorials/hydrostatic/tank/system" "$src/tutorials/hydrostatic/tank/constant" "$base/"
+grep -q '^startFrom  *latestTime;' "$base/system/controlDict" \
+    || fail "the tutorial controlDict does not restart from latestTime"
+echo 'particleSpacing 0.05;' >"$base/system/sphSchemes.variant"
+run "$tmp/log.seed" "$bin/seedParticles" -case "$base"
+run "$tmp/log.walls" "$bin/makeBoundaryParticles" -case "$base"
+
+for threads in 1 2; do
+    A=$tmp/A$threads B=$tmp/B$threads
+    cp -r "$base" "$A"
+    cp -r "$base" "$B"
+
+    echo 'endTime 0.1; writeInterval 0.05;' >"$A/system/controlDict.variant"
+    OMP_NUM_THREADS=$threads run "$A/log.twoPhaseSph" "$bin/twoPhaseSph" -case "$A"
+
+    echo 'endTime 0.05; writeInterval 0.05;' >"$B/system/controlDict.variant"
+    OMP_NUM_THREADS=$threads run "$B/log.twoPhaseSph.1" "$bin/twoPhaseSph" -case "$B"
+    [ -f "$B/0.05/particles.h5" ] && [ ! -e "$B/0.1" ] || fail "B ($threads threads): first part did not stop at 0.05"
+    echo 'endTime 0.1; writeInterval 0.05;' >"$B/system/controlDict.variant"
+    OMP_NUM_THREADS=$threads run "$B/log.twoPhaseSph.2" "$bin/twoPhaseSph" -case "$B"
+    grep -q "Reading .*0\.05/particles\.h5" "$B/log.twoPhaseSph.2" \
+        || { head -30 "$B/log.twoPhaseSph.2" >&2; fail "B ($threads threads): the second run did not restart from 0.05"; }
+    grep -q "Threads: *$threads\$" "$A/log.twoPhaseSph" || fail "A did not run with $threads thread(s)"
+
+    for t in 0.05 0.1; do
+        [ -f "$A/$t/particles.h5" ] || fail "A ($threads threads): no $t/particles.h5"
+        [ -f "$B/$t/particles.h5" ] || fail "B ($threads threads): no $t/particles.h5"
+    done
+
+    "$py" - "$A/0.1/particles.h5" "$B/0.1/particles.h5" "$threads" <<'PY' \
+        || fail "restart is not bitwise identical with $threads thread(s)"
+import sys, h5py, numpy as np
+a, b = (h5py.File(f, "r") for f in sys.argv[1:3])
+threads = sys.argv[3]
+bad = []
+for k in ("time", "step", "dt", "dx", "h", "nParticles"):
+    va, vb = a.attrs[k], b.attrs[k]
+    if not np.array_equal(np.asarray(va), np.asarray(vb)):
+        bad.append("attribute %s: %r vs %r" % (k, va, vb))
+assert abs(a.attrs["time"] - 0.1) < 1e-12, a.attrs["time"]
+PA, PB = a["particles"], b["particles"]
+if sorted(PA.keys()) != sorted(PB.keys()):
+    bad.append("datasets differ: %s vs %s" % (sorted(PA.keys()), sorted(PB.keys())))
+required = "x y u v rho p ax ay drho m nx ny wx wy phase layer group kind id".split()
+missing = [k for k in required if k not in PA]
+assert not missing, "datasets missing: %s" % missing
+for k in sorted(PA.keys()):
+    da, db = PA[k][:], PB[k][:]
+    if da.dtype != db.dtype or da.shape != db.shape:
+        bad.append("%s: %s%s vs %s%s" % (k, da.dtype, da.shape, db.dtype, db.shape))
+        continue
+    # raw bytes: NaN payloads and signed zeros count too
+    if not np.array_equal(da.view(np.uint8), db.view(np.uint8)):
+        n = int(np.sum(da != db))
+        diff = np.max(np.abs(da.astype(np.float64) - db.astype(np.float64)))
+        bad.append("%s: %d of %d values differ (max |diff| %g)" % (k, n, len(da), diff))
+if bad:
+    print("A (straight) vs B (restarted at 0.05), %s thread(s):\n  " % threads + "\n  ".join(bad), file=sys.stderr)
+    sys.exit(1)
+print("restart bitwise identical with %s thread(s): %d particles, step %d"
+      % (threads, len(PA["x"]), int(a.attrs["step"])), file=sys.stderr)
+PY
+done
+echo "restartBitwise test passed"

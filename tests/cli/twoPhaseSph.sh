@@ -1,0 +1,126 @@
+#!/bin/bash
+# CLI test of the solver twoPhaseSph: -help, an unknown option, a case
+# without system/controlDict, malformed controlDicts (missing ';', a
+# misspelled key), a case without 0/particles.h5, and a tiny real run of
+# tutorials/hydrostatic/tank (dx = 0.05, 0.05 s) checked for: exit 0, empty
+# stdout, log ending with End, the time directories, the VTK series, and the
+# last fluid .vtu (meshio) against the last state file (h5py).
+# Usage: bash twoPhaseSph.sh <binDir> <sourceDir>
+set -euo pipefail
+bin=$1
+src=$2
+py=/usr/bin/python3          # Debian python with numpy, h5py, meshio (not pyenv's)
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+
+fail() { echo "FAIL: $*" >&2; exit 1; }
+# expect <status> <stderr pattern> <command...>: run, check exit status and stderr
+expect() {
+    local want=$1 pattern=$2; shift 2
+    local rc=0
+    "$@" >"$tmp/out" 2>"$tmp/err" || rc=$?
+    [ "$rc" -eq "$want" ] || { cat "$tmp/err" >&2; fail "'$*' exited $rc, expected $want"; }
+    if [ -n "$pattern" ] && ! grep -qE -- "$pattern" "$tmp/err"; then
+        cat "$tmp/err" >&2; fail "'$*': stderr does not match '$pattern'"
+    fi
+}
+
+# --- -help and bad command lines
+expect 0 "" "$bin/twoPhaseSph" -help
+grep -q "Usage" "$tmp/out" || fail "-help does not print the usage"
+grep -q "twoPhaseSph" "$tmp/out" || fail "-help does not name the application"
+expect 2 "noSuchOption" "$bin/twoPhaseSph" -noSuchOption
+expect 2 "" "$bin/twoPhaseSph" -case             # option without its argument
+
+# --- a case without system/controlDict
+mkdir -p "$tmp/empty"
+expect 1 "FATAL ERROR.*system/controlDict" "$bin/twoPhaseSph" -case "$tmp/empty"
+
+# --- the tutorial's inputs (-L: the geometry link becomes a file)
+c=$tmp/tank
+mkdir -p "$c"
+cp -rL "$src/tutorials/hydrostatic/tank/system" "$src/tutorials/hydrostatic/tank/constant" "$c/"
+[ -f "$c/constant/geometry/hydrostaticTank.geo" ] && [ ! -L "$c/constant/geometry/hydrostaticTank.geo" ] \
+    || fail "the geometry was not copied as a file"
+cp "$c/system/controlDict" "$tmp/controlDict.orig"
+grep -q '^endTime  *5;' "$tmp/controlDict.orig" || fail "tutorial controlDict has no 'endTime 5;' line to break"
+
+# missing ';': the next line's words become part of the value
+sed 's/^endTime  *5;/endTime         5/' "$tmp/controlDict.orig" >"$c/system/controlDict"
+line=$(grep -n '^endTime' "$c/system/controlDict" | cut -d: -f1)
+expect 1 "system/controlDict:$line: .*endTime.*;" "$bin/twoPhaseSph" -case "$c"
+
+# missing ';' after the last entry of the file
+cp "$tmp/controlDict.orig" "$c/system/controlDict"
+echo 'maxDeltaT 1' >>"$c/system/controlDict"
+line=$(wc -l <"$c/system/controlDict")
+expect 1 "system/controlDict:$line: .*maxDeltaT.*';'" "$bin/twoPhaseSph" -case "$c"
+
+# misspelled key
+sed 's/^endTime /endTme  /' "$tmp/controlDict.orig" >"$c/system/controlDict"
+line=$(grep -n '^endTme' "$c/system/controlDict" | cut -d: -f1)
+expect 1 "system/controlDict:$line: endTme: unknown key; did you mean 'endTime'\?" "$bin/twoPhaseSph" -case "$c"
+
+# --- no 0/particles.h5 (nothing seeded yet)
+cp "$tmp/controlDict.orig" "$c/system/controlDict"
+echo 'startFrom startTime;' >"$c/system/controlDict.variant"
+expect 1 "FATAL ERROR.*0/particles\.h5.*seedParticles" "$bin/twoPhaseSph" -case "$c"
+rm "$c/system/controlDict.variant"            # the tutorial's startFrom latestTime
+expect 1 "FATAL ERROR.*latestTime.*particles\.h5.*seedParticles" "$bin/twoPhaseSph" -case "$c"
+
+# --- a tiny real case: dx = 0.05 (20 x 12 fluid particles), 0.05 s
+echo 'particleSpacing 0.05;' >"$c/system/sphSchemes.variant"
+echo 'endTime 0.05; writeInterval 0.025;' >"$c/system/controlDict.variant"
+grep -q 'hydrostaticTank.geo' "$c/system/seedDict" || fail "seedDict does not use hydrostaticTank.geo"
+expect 0 "End" "$bin/seedParticles" -case "$c"
+expect 0 "End" "$bin/makeBoundaryParticles" -case "$c"
+expect 0 "" "$bin/twoPhaseSph" -case "$c"
+cp "$tmp/err" "$tmp/log.twoPhaseSph"
+[ ! -s "$tmp/out" ] || { head -5 "$tmp/out" >&2; fail "twoPhaseSph wrote to stdout (data-only channel)"; }
+[ "$(tail -n 1 "$tmp/log.twoPhaseSph")" = "End" ] || { tail -5 "$tmp/log.twoPhaseSph" >&2; fail "the log does not end with End"; }
+grep -q "FATAL\|WARNING" "$tmp/log.twoPhaseSph" && { cat "$tmp/log.twoPhaseSph" >&2; fail "the log has an error or warning"; }
+for t in 0.025 0.05; do
+    [ -f "$c/$t/particles.h5" ] || fail "time directory $t has no particles.h5"
+done
+for s in fluid walls; do
+    [ -f "$c/VTK/$s.vtu.series" ] || fail "VTK/$s.vtu.series missing"
+done
+
+"$py" - "$c" <<'PY' || fail "VTK output and state file disagree"
+import sys, os, json
+import h5py, meshio, numpy as np
+case = sys.argv[1]
+for s in ("fluid", "walls"):
+    ser = json.load(open(os.path.join(case, "VTK", s + ".vtu.series")))
+    times = [e["time"] for e in ser["files"]]
+    assert len(times) == 3, (s, times)
+    assert np.allclose(times, [0, 0.025, 0.05], rtol=0, atol=1e-12), (s, times)
+    for e in ser["files"]:
+        assert os.path.isfile(os.path.join(case, "VTK", e["name"])), (s, e)
+
+ser = json.load(open(os.path.join(case, "VTK", "fluid.vtu.series")))
+mesh = meshio.read(os.path.join(case, "VTK", ser["files"][-1]["name"]))
+with h5py.File(os.path.join(case, "0.05", "particles.h5"), "r") as f:
+    assert abs(f.attrs["time"] - 0.05) < 1e-12, f.attrs["time"]
+    P = f["particles"]
+    kind, ids, p, x, y = (P[k][:] for k in ("kind", "id", "p", "x", "y"))
+fluid = kind == 0
+nFluid = int(fluid.sum())
+assert nFluid == 240, nFluid                 # 20 x 12 seeded, none lost in 0.05 s
+assert len(mesh.points) == nFluid, (len(mesh.points), nFluid)
+
+vid = np.asarray(mesh.point_data["id"]).astype(np.int64).ravel()
+vp = np.asarray(mesh.point_data["pressure"], dtype=np.float64).ravel()
+assert len(np.unique(vid)) == nFluid, "duplicate ids in the .vtu"
+order = {int(i): k for k, i in enumerate(ids)}
+k = np.array([order[int(i)] for i in vid])
+assert (kind[k] == 0).all(), "the fluid .vtu holds non-fluid particles"
+hp = p[k]
+assert np.all(np.isfinite(vp)), "non-finite pressure in the .vtu"
+scale = np.maximum(np.abs(hp), 1e-300)
+rel = np.max(np.abs(vp - hp) / scale)
+assert rel <= 1e-12, "pressure: max relative difference %g" % rel
+assert np.allclose(mesh.points[:, 0], x[k], rtol=0, atol=0) and np.allclose(mesh.points[:, 1], y[k], rtol=0, atol=0)
+assert hp.max() > 1000, "no hydrostatic pressure at 0.05 s? max p %g" % hp.max()
+PY
+echo "twoPhaseSph CLI test passed"
