@@ -13,6 +13,10 @@
           evaluation (for output and for the boundary treatments).
   - ax, ay, drho: accelerations and density rate of the last force evaluation
           (needed to continue a leapfrog run bitwise after a restart).
+  - k: the artificial-viscosity switch of eq. (9) from the last force
+          evaluation (used, one step lagged, by the next one; 1 for walls).
+          Optional in a state file: missing means 1 (files made by the
+          pre-processing utilities or by users' scripts).
   - nx, ny: wall/body particles only: unit normal of the wall surface at the
           particle's foot point, pointing out of the solid into the fluid
           ("outward" from the solid); zero for fluid particles.
@@ -38,7 +42,7 @@ enum class ParticleKind : std::uint8_t { fluid = 0, wall = 1, body = 2 };
 
 struct ParticleSet
 {
-    std::vector<double> x, y, u, v, rho, p, ax, ay, drho, m, nx, ny, wx, wy;
+    std::vector<double> x, y, u, v, rho, p, ax, ay, drho, k, m, nx, ny, wx, wy;
     std::vector<std::int32_t> phase, layer, group;
     std::vector<std::uint8_t> kind;
     std::vector<std::int64_t> id;
@@ -49,7 +53,7 @@ struct ParticleSet
     template<class F> void forEachReal(F&& f)
     {
         f("x", x); f("y", y); f("u", u); f("v", v); f("rho", rho); f("p", p);
-        f("ax", ax); f("ay", ay); f("drho", drho); f("m", m);
+        f("ax", ax); f("ay", ay); f("drho", drho); f("k", k); f("m", m);
         f("nx", nx); f("ny", ny); f("wx", wx); f("wy", wy);
     }
     template<class F> void forEachReal(F&& f) const
@@ -77,12 +81,12 @@ struct ParticleSet
     //- Append one particle with the given core values; others zero
     //  (layer and group -1 for fluid).
     std::size_t push(double px, double py, double mass, double density,
-                     ParticleKind k, std::int32_t ph)
+                     ParticleKind kd, std::int32_t ph)
     {
         const std::size_t i = size();
         resize(i + 1);
         x[i] = px; y[i] = py; m[i] = mass; rho[i] = density;
-        kind[i] = static_cast<std::uint8_t>(k); phase[i] = ph;
+        kind[i] = static_cast<std::uint8_t>(kd); phase[i] = ph; k[i] = 1.0;
         layer[i] = -1; group[i] = -1;
         id[i] = static_cast<std::int64_t>(i);
         return i;

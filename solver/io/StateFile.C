@@ -370,7 +370,11 @@ void readState(const std::filesystem::path& file, ParticleSet& p, StateInfo& inf
     if (!g.valid()) fail(file, "cannot open group /particles");
 
     ParticleSet q;
-    q.forEachReal([&](const char* name, auto& a) { readDataset(file, g, name, n, a); });
+    q.forEachReal([&](const char* name, auto& a) {
+        // optional fields (ParticleSet.H): the viscosity switch k defaults to 1
+        if (std::string(name) == "k" && H5Lexists(g, name, H5P_DEFAULT) <= 0) { a.assign(n, 1.0); return; }
+        readDataset(file, g, name, n, a);
+    });
     q.forEachInt([&](const char* name, auto& a) { readDataset(file, g, name, n, a); });
 
     for (std::size_t i = 0; i < n; ++i)

@@ -22,7 +22,7 @@
         groupNames   string[]  wall/body group index -> name (may be empty)
     /particles                 group, one 1-D dataset of length N per field
                                (see ParticleSet.H for their meaning):
-        x y u v rho p ax ay drho m nx ny wx wy   float64
+        x y u v rho p ax ay drho k m nx ny wx wy float64 (k optional: missing = 1)
         phase layer group                        int32
         kind                                     uint8 (0 fluid, 1 wall, 2 body)
         id                                       int64

@@ -5,8 +5,10 @@
 #      setting) with endTime 0.1,
 # must give bitwise identical 0.1/particles.h5: every dataset under
 # /particles (x y u v rho p ax ay drho m ... id) equal as raw arrays, and
-# the root attributes time, step and dt equal. Done with 1 OpenMP thread
-# and again with 2 threads (A and B with the same count: results are
+# the root attributes time, step and dt equal; the VTK series indexes list the
+# same files and times. For the tutorial's schemes and for a variant with the
+# viscosity switch on and the dynamic boundary; each with 1 OpenMP thread and
+# again with 2 threads (A and B with the same count: results are
 # deterministic for a given thread count, DESIGN.md section 5).
 # Usage: bash restartBitwise.sh <binDir> <sourceDir>
 set -euo pipefail
@@ -27,18 +29,33 @@ run() {
     [ "$(tail -n 1 "$log")" = "End" ] || { tail -5 "$log" >&2; fail "'$*': log does not end with End"; }
 }
 
-# the tutorial's inputs, seeded once at dx = 0.05 (-L: the geometry link becomes a file)
-base=$tmp/base
-mkdir -p "$base"
-cp -rL "$src/tutorials/hydrostatic/tank/system" "$src/tutorials/hydrostatic/tank/constant" "$base/"
-grep -q '^startFrom  *latestTime;' "$base/system/controlDict" \
-    || fail "the tutorial controlDict does not restart from latestTime"
-echo 'particleSpacing 0.05;' >"$base/system/sphSchemes.variant"
-run "$tmp/log.seed" "$bin/seedParticles" -case "$base"
-run "$tmp/log.walls" "$bin/makeBoundaryParticles" -case "$base"
+# Two variants of the tutorial's inputs (-L: the geometry link becomes a file),
+# each seeded once at dx = 0.05:
+#   tutorial  as it is (pressureInterpolation boundary, constant viscosity)
+#   switch    the viscosity switch of eq. (9) on (the default; its k is state
+#             carried from step to step) and the dynamic boundary (wall
+#             densities are integrated: state too)
+variants=(tutorial switch)
+declare -A schemes=(
+    [tutorial]=''
+    [switch]='artificialViscosity { switch on; } boundary { type dynamic; }'
+)
+for variant in "${variants[@]}"; do
+    base=$tmp/$variant
+    mkdir -p "$base"
+    cp -rL "$src/tutorials/hydrostatic/tank/system" "$src/tutorials/hydrostatic/tank/constant" "$base/"
+    grep -q '^startFrom  *latestTime;' "$base/system/controlDict" \
+        || fail "the tutorial controlDict does not restart from latestTime"
+    printf 'particleSpacing 0.05;\n%s\n' "${schemes[$variant]}" >"$base/system/sphSchemes.variant"
+    run "$base.log.seed" "$bin/seedParticles" -case "$base"
+    run "$base.log.walls" "$bin/makeBoundaryParticles" -case "$base"
+done
 
+for variant in "${variants[@]}"; do
 for threads in 1 2; do
-    A=$tmp/A$threads B=$tmp/B$threads
+    base=$tmp/$variant
+    A=$tmp/$variant.A$threads B=$tmp/$variant.B$threads
+    what="$variant, $threads thread(s)"
     cp -r "$base" "$A"
     cp -r "$base" "$B"
 
@@ -47,23 +64,29 @@ for threads in 1 2; do
 
     echo 'endTime 0.05; writeInterval 0.05;' >"$B/system/controlDict.variant"
     OMP_NUM_THREADS=$threads run "$B/log.twoPhaseSph.1" "$bin/twoPhaseSph" -case "$B"
-    [ -f "$B/0.05/particles.h5" ] && [ ! -e "$B/0.1" ] || fail "B ($threads threads): first part did not stop at 0.05"
+    if ! { [ -f "$B/0.05/particles.h5" ] && [ ! -e "$B/0.1" ]; }; then
+        fail "B ($what): the first part did not stop at 0.05"
+    fi
     echo 'endTime 0.1; writeInterval 0.05;' >"$B/system/controlDict.variant"
     OMP_NUM_THREADS=$threads run "$B/log.twoPhaseSph.2" "$bin/twoPhaseSph" -case "$B"
     grep -q "Reading .*0\.05/particles\.h5" "$B/log.twoPhaseSph.2" \
-        || { head -30 "$B/log.twoPhaseSph.2" >&2; fail "B ($threads threads): the second run did not restart from 0.05"; }
-    grep -q "Threads: *$threads\$" "$A/log.twoPhaseSph" || fail "A did not run with $threads thread(s)"
+        || { head -30 "$B/log.twoPhaseSph.2" >&2; fail "B ($what): the second run did not restart from 0.05"; }
+    grep -q "Threads: *$threads\$" "$A/log.twoPhaseSph" || fail "A ($what) did not run with $threads thread(s)"
+    if [ "$variant" = switch ]; then
+        grep -q "boundary dynamic.*(switch)" "$A/log.twoPhaseSph" \
+            || { grep "Schemes:" "$A/log.twoPhaseSph" >&2; fail "A ($what): the variant's schemes are not in effect"; }
+    fi
 
     for t in 0.05 0.1; do
-        [ -f "$A/$t/particles.h5" ] || fail "A ($threads threads): no $t/particles.h5"
-        [ -f "$B/$t/particles.h5" ] || fail "B ($threads threads): no $t/particles.h5"
+        [ -f "$A/$t/particles.h5" ] || fail "A ($what): no $t/particles.h5"
+        [ -f "$B/$t/particles.h5" ] || fail "B ($what): no $t/particles.h5"
     done
 
-    "$py" - "$A/0.1/particles.h5" "$B/0.1/particles.h5" "$threads" <<'PY' \
-        || fail "restart is not bitwise identical with $threads thread(s)"
+    "$py" - "$A/0.1/particles.h5" "$B/0.1/particles.h5" "$what" <<'PY' \
+        || fail "restart is not bitwise identical ($what)"
 import sys, h5py, numpy as np
 a, b = (h5py.File(f, "r") for f in sys.argv[1:3])
-threads = sys.argv[3]
+what = sys.argv[3]
 bad = []
 for k in ("time", "step", "dt", "dx", "h", "nParticles"):
     va, vb = a.attrs[k], b.attrs[k]
@@ -87,10 +110,17 @@ for k in sorted(PA.keys()):
         diff = np.max(np.abs(da.astype(np.float64) - db.astype(np.float64)))
         bad.append("%s: %d of %d values differ (max |diff| %g)" % (k, n, len(da), diff))
 if bad:
-    print("A (straight) vs B (restarted at 0.05), %s thread(s):\n  " % threads + "\n  ".join(bad), file=sys.stderr)
+    print("A (straight) vs B (restarted at 0.05), %s:\n  " % what + "\n  ".join(bad), file=sys.stderr)
     sys.exit(1)
-print("restart bitwise identical with %s thread(s): %d particles, step %d"
-      % (threads, len(PA["x"]), int(a.attrs["step"])), file=sys.stderr)
+print("restart bitwise identical (%s): %d particles, step %d"
+      % (what, len(PA["x"]), int(a.attrs["step"])), file=sys.stderr)
 PY
+    # the restarted run continues the ParaView series: the same files and times as A
+    for s in fluid walls; do
+        cmp -s "$A/VTK/$s.vtu.series" "$B/VTK/$s.vtu.series" \
+            || { diff "$A/VTK/$s.vtu.series" "$B/VTK/$s.vtu.series" >&2 || true;
+                 fail "B ($what): VTK/$s.vtu.series differs from A's"; }
+    done
+done
 done
 echo "restartBitwise test passed"

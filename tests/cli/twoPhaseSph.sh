@@ -40,8 +40,9 @@ expect 1 "FATAL ERROR.*system/controlDict" "$bin/twoPhaseSph" -case "$tmp/empty"
 c=$tmp/tank
 mkdir -p "$c"
 cp -rL "$src/tutorials/hydrostatic/tank/system" "$src/tutorials/hydrostatic/tank/constant" "$c/"
-[ -f "$c/constant/geometry/hydrostaticTank.geo" ] && [ ! -L "$c/constant/geometry/hydrostaticTank.geo" ] \
-    || fail "the geometry was not copied as a file"
+if ! { [ -f "$c/constant/geometry/hydrostaticTank.geo" ] && [ ! -L "$c/constant/geometry/hydrostaticTank.geo" ]; }; then
+    fail "the geometry was not copied as a file"
+fi
 cp "$c/system/controlDict" "$tmp/controlDict.orig"
 grep -q '^endTime  *5;' "$tmp/controlDict.orig" || fail "tutorial controlDict has no 'endTime 5;' line to break"
 

@@ -141,7 +141,7 @@ TEST(StateFile, roundTripIsBitwiseForEveryField)
                 if (std::string(name) == qn) { EXPECT_TRUE(bitwiseEqual(a, b)) << name; ++nFields; }
         });
     });
-    EXPECT_EQ(nFields, 19);
+    EXPECT_EQ(nFields, 20);
 
     EXPECT_TRUE(bitwiseEqual(qi.time, info.time));
     EXPECT_EQ(qi.step, info.step);
@@ -394,7 +394,7 @@ TEST(StateFile, h5pyReadsTheDocumentedLayout)
                              "assert P['x'][0] == 0.25 and P['p'][5] == 101325.0\n"
                              "assert P['kind'].dtype.name == 'uint8' and P['id'].dtype.name == 'int64'\n"
                              "assert P['phase'].dtype.name == 'int32' and P['rho'].dtype.name == 'float64'\n"
-                             "assert sorted(P.keys()) == sorted('x y u v rho p ax ay drho m nx ny wx wy "
+                             "assert sorted(P.keys()) == sorted('x y u v rho p ax ay drho k m nx ny wx wy "
                              "phase layer group kind id'.split())\n"
                              "e = h5py.File(sys.argv[2], 'r')\n"
                              "assert len(e.attrs['phaseNames']) == 0 and e['particles/x'].shape == (0,)\n"

@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <unordered_map>
 
 namespace sph
 {
@@ -38,21 +37,22 @@ void PressureInterpolationBoundary_Gong2016::init(SolverData& d)
         throw FatalError("pressureInterpolation boundary: no wall particle of layer 0 found");
 
     // Sensor lists (static: walls move rigidly per group)
-    std::unordered_map<std::int64_t, std::size_t> at;
-    for (std::size_t i = 0; i < P.size(); ++i) at[P.id[i]] = i;
+    std::vector<std::size_t> at(static_cast<std::size_t>(maxId) + 1, 0);
+    for (std::size_t i = 0; i < P.size(); ++i) at[static_cast<std::size_t>(P.id[i])] = i;
+    const double rs2 = rs * rs * (1.0 + 2e-9);
     sensorStart_.assign(static_cast<std::size_t>(maxId) + 2, 0);
     std::vector<std::vector<std::uint32_t>> lists(static_cast<std::size_t>(maxId) + 1);
     // bucket segments by group for speed
     for (std::int64_t wid : wallIds_)
     {
-        const std::size_t b = at[wid];
+        const std::size_t b = at[static_cast<std::size_t>(wid)];
         auto& L = lists[static_cast<std::size_t>(wid)];
         for (std::size_t s = 0; s < segmentIds_.size(); ++s)
         {
-            const std::size_t j = at[segmentIds_[s]];
+            const std::size_t j = at[static_cast<std::size_t>(segmentIds_[s])];
             if (P.group[j] != P.group[b]) continue;
-            if (std::hypot(P.wx[j] - P.wx[b], P.wy[j] - P.wy[b]) <= rs + 1e-9 * rs)
-                L.push_back(static_cast<std::uint32_t>(s));
+            const double ex = P.wx[j] - P.wx[b], ey = P.wy[j] - P.wy[b];
+            if (ex * ex + ey * ey <= rs2) L.push_back(static_cast<std::uint32_t>(s));
         }
     }
     sensorSegments_.clear();

@@ -21,49 +21,21 @@
 \*---------------------------------------------------------------------------*/
 #pragma once
 
-#include "SolverData.H"
 
 #include <cmath>
 
 namespace sph
 {
 
-template<class Kernel>
-void computeViscositySwitch(SolverData& d, const Kernel& K)
+//- k from the velocity gradient L (components xx, xy, yx, yy) and the floor
+//  1e-4 c_a / h. The gradient itself is accumulated in the pair loop of
+//  WcsphForces_ColagrossiLandrini2003.H (one pass for rates and switch).
+inline double viscositySwitch(double Lxx, double Lxy, double Lyx, double Lyy, double floor)
 {
-    const auto& P = d.p;
-    const std::size_t n = P.size();
-    const double sup2 = 4.0 * K.h * K.h;
-    const double floorC = 1e-4 / K.h;
-    const double* x = P.x.data(); const double* y = P.y.data();
-    const double* u = d.un.data(); const double* v = d.vn.data();
-    const double* rho = d.rhon.data(); const double* m = P.m.data();
-    double* kk = d.k.data();
-    const std::uint8_t* kind = P.kind.data();
-
-    #pragma omp parallel for schedule(static)
-    for (std::size_t a = 0; a < n; ++a)
-    {
-        if (kind[a] != 0) { kk[a] = 1.0; continue; }
-        double Lxx = 0, Lxy = 0, Lyx = 0, Lyy = 0;
-        const double xa = x[a], ya = y[a], ua = u[a], va = v[a];
-        d.cells.forEachNeighbourRange(xa, ya, [&](std::size_t b0, std::size_t b1) {
-            for (std::size_t b = b0; b < b1; ++b)
-            {
-                const double rx = xa - x[b], ry = ya - y[b];
-                const double r2 = rx * rx + ry * ry;
-                if (r2 >= sup2 || b == a) continue;
-                const double F = K.F(std::sqrt(r2)) * m[b] / rho[b];
-                const double dux = u[b] - ua, duy = v[b] - va;
-                const double gx = F * rx, gy = F * ry;
-                Lxx += dux * gx; Lxy += dux * gy; Lyx += duy * gx; Lyy += duy * gy;
-            }
-        });
-        const double div = std::abs(Lxx + Lyy);
-        const double Sxy = 0.5 * (Lxy + Lyx);
-        const double SS = Lxx * Lxx + Lyy * Lyy + 2.0 * Sxy * Sxy;
-        kk[a] = div / (div + std::sqrt(SS) + floorC * d.c[a]);
-    }
+    const double div = std::abs(Lxx + Lyy);
+    const double Sxy = 0.5 * (Lxy + Lyx);
+    const double SS = Lxx * Lxx + Lyy * Lyy + 2.0 * Sxy * Sxy;
+    return div / (div + std::sqrt(SS) + floor);
 }
 
 } // namespace sph

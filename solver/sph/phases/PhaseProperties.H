@@ -41,7 +41,14 @@ struct Phase
 
     double pressure(double rho) const
     {
-        return B * (std::pow(rho / rho0, gamma) - 1.0) + chi - cohesion * rho * rho;
+        return B * (powGamma(rho / rho0) - 1.0) + chi - cohesion * rho * rho;
+    }
+
+    //- (rho/rho0)^gamma; gamma = 7 (water) without std::pow (per particle per step)
+    double powGamma(double r) const
+    {
+        if (gamma == 7.0) { const double r2 = r * r; return r2 * r2 * r2 * r; }
+        return std::pow(r, gamma);
     }
 
     //- Inverse of pressure() for cohesion = 0 (used for hydrostatic starts
@@ -56,7 +63,8 @@ struct Phase
     //- Sound speed c = sqrt(dP/drho)
     double soundSpeed(double rho) const
     {
-        return std::sqrt(gamma * B / rho0 * std::pow(rho / rho0, gamma - 1.0));
+        const double r = rho / rho0;
+        return std::sqrt(gamma * B / rho0 * powGamma(r) / r);
     }
 };
 

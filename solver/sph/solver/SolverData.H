@@ -31,7 +31,7 @@ struct SolverData
     // they are recomputed every step after sorting)
     std::vector<double> un, vn, rhon;   //!< predicted velocity and density at n
     std::vector<double> c;              //!< sound speed at n
-    std::vector<double> k;              //!< artificial viscosity switch, eq. (9)
+    std::vector<double> k;              //!< switch of eq. (9) being computed (-> p.k)
     std::vector<double> xu, xv;         //!< XSPH velocity correction
     std::vector<double> sortBuf;
     std::vector<std::int64_t> indexOfId; //!< particle id -> current index

@@ -2,13 +2,13 @@
 
 #include "Kernels.H"
 #include "MlsReinit_ColagrossiLandrini2003.H"
-#include "ViscositySwitch_ColagrossiLandrini2003.H"
 #include "WcsphForces_ColagrossiLandrini2003.H"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <sstream>
+#include <type_traits>
 
 namespace sph
 {
@@ -153,7 +153,6 @@ void SphSolver::preSolve()
             d_.vn[i] = P.v[i];
             d_.rhon[i] = P.rho[i] + hdt * P.drho[i];
         }
-        d_.k[i] = 1.0;
     }
 }
 
@@ -166,14 +165,20 @@ void SphSolver::forces()
 {
     const bool xsph = d_.schemes.xsphEpsilon > 0.0;
     const bool dyn = boundary_->wallsIntegrateDensity();
+    const bool sw = d_.schemes.viscositySwitch && d_.schemes.alpha > 0.0;
     withKernel(d_.schemes.kernel, d_.schemes.h, [&](const auto& K) {
-        if (d_.schemes.viscositySwitch && d_.schemes.alpha > 0.0) computeViscositySwitch(d_, K);
         using Kt = std::decay_t<decltype(K)>;
-        if (xsph && dyn) computeRates<Kt, true, true>(d_, K);
-        else if (xsph) computeRates<Kt, true, false>(d_, K);
-        else if (dyn) computeRates<Kt, false, true>(d_, K);
-        else computeRates<Kt, false, false>(d_, K);
+        // the model choices become template arguments: no branch in the pair loop
+        auto run = [&](auto X, auto D, auto S) {
+            computeRates<Kt, decltype(X)::value, decltype(D)::value, decltype(S)::value>(d_, K);
+        };
+        using T = std::true_type; using F = std::false_type;
+        if (xsph) { if (dyn) { if (sw) run(T{}, T{}, T{}); else run(T{}, T{}, F{}); }
+                    else     { if (sw) run(T{}, F{}, T{}); else run(T{}, F{}, F{}); } }
+        else      { if (dyn) { if (sw) run(F{}, T{}, T{}); else run(F{}, T{}, F{}); }
+                    else     { if (sw) run(F{}, F{}, T{}); else run(F{}, F{}, F{}); } }
     });
+    d_.p.k.swap(d_.k);   // k^{n+1} for the next step (lagged switch)
 }
 
 void SphSolver::integrate(double dt)
