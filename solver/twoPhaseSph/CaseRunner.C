@@ -147,9 +147,11 @@ int runCase(const ArgList& args)
     auto lastWriteWall = wall0;
     std::int64_t lastWriteStep = step0;
 
+    // write times are startTime + k writeInterval (OpenFOAM), also after a
+    // restart from a time off that grid
     auto nextWriteTime = [&](double t) {
-        const double k = std::floor((t - t0) / ctrl.writeInterval + 1e-9) + 1.0;
-        return t0 + k * ctrl.writeInterval;
+        const double k = std::floor((t - ctrl.startTime) / ctrl.writeInterval + 1e-9) + 1.0;
+        return ctrl.startTime + k * ctrl.writeInterval;
     };
     double tWrite = nextWriteTime(t0);
     const double eps = 1e-9 * std::max(1.0, ctrl.endTime);

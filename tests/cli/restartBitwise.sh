@@ -17,6 +17,9 @@ src=$2
 py=/usr/bin/python3          # Debian python with numpy, h5py (not pyenv's)
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
+# Idle OpenMP threads sleep instead of spinning: the 2-thread runs share the
+# 2 cores with other tests (ctest -j2); no effect on the results.
+export OMP_WAIT_POLICY=passive
 
 fail() { echo "FAIL: $*" >&2; exit 1; }
 # run <log> <command...>: exit status 0, empty stdout, log ends with End
@@ -44,6 +47,7 @@ for variant in "${variants[@]}"; do
     base=$tmp/$variant
     mkdir -p "$base"
     cp -rL "$src/tutorials/hydrostatic/tank/system" "$src/tutorials/hydrostatic/tank/constant" "$base/"
+    rm -f "$base"/system/*.variant   # left by an Allrun in the source tree: tracked inputs only
     grep -q '^startFrom  *latestTime;' "$base/system/controlDict" \
         || fail "the tutorial controlDict does not restart from latestTime"
     printf 'particleSpacing 0.05;\n%s\n' "${schemes[$variant]}" >"$base/system/sphSchemes.variant"

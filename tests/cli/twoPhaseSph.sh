@@ -40,6 +40,7 @@ expect 1 "FATAL ERROR.*system/controlDict" "$bin/twoPhaseSph" -case "$tmp/empty"
 c=$tmp/tank
 mkdir -p "$c"
 cp -rL "$src/tutorials/hydrostatic/tank/system" "$src/tutorials/hydrostatic/tank/constant" "$c/"
+rm -f "$c"/system/*.variant      # left by an Allrun in the source tree: tracked inputs only
 if ! { [ -f "$c/constant/geometry/hydrostaticTank.geo" ] && [ ! -L "$c/constant/geometry/hydrostaticTank.geo" ]; }; then
     fail "the geometry was not copied as a file"
 fi

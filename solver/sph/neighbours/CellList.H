@@ -27,6 +27,7 @@ class CellList
 {
     double x0_ = 0, y0_ = 0, cell_ = 1, invCell_ = 1;
     int nx_ = 1, ny_ = 1;
+    long gx0_ = 0, gy0_ = 0;                 // global index of the first cell
     std::vector<std::uint32_t> cellOf_;     // cell of particle i (unsorted order)
     std::vector<std::uint32_t> start_;      // nCells + 1 prefix offsets
     std::vector<std::uint32_t> order_;      // sorted position -> original index
@@ -36,11 +37,18 @@ public:
     //- Domain box [xmin,xmax] x [ymin,ymax] and minimum cell size
     void setDomain(double xmin, double ymin, double xmax, double ymax, double minCell)
     {
+        // Cells are those of one global grid anchored at the origin (cell
+        // index floor(x / cell)), whatever the box: a restarted run, whose
+        // box may be computed from other particle positions, bins and orders
+        // the particles exactly as the uninterrupted run (bitwise restarts).
         cell_ = minCell;
         invCell_ = 1.0 / cell_;
-        x0_ = xmin; y0_ = ymin;
-        nx_ = std::max(1, static_cast<int>(std::ceil((xmax - xmin) * invCell_)));
-        ny_ = std::max(1, static_cast<int>(std::ceil((ymax - ymin) * invCell_)));
+        gx0_ = static_cast<long>(std::floor(xmin * invCell_));
+        gy0_ = static_cast<long>(std::floor(ymin * invCell_));
+        x0_ = static_cast<double>(gx0_) * cell_;
+        y0_ = static_cast<double>(gy0_) * cell_;
+        nx_ = std::max(1, static_cast<int>(static_cast<long>(std::floor(xmax * invCell_)) - gx0_ + 1));
+        ny_ = std::max(1, static_cast<int>(static_cast<long>(std::floor(ymax * invCell_)) - gy0_ + 1));
         start_.assign(static_cast<std::size_t>(nx_) * ny_ + 1, 0);
         count_.assign(static_cast<std::size_t>(nx_) * ny_, 0);
     }
@@ -53,8 +61,14 @@ public:
     double xmax() const { return x0_ + nx_ * cell_; }
     double ymax() const { return y0_ + ny_ * cell_; }
 
-    int cellX(double x) const { return std::clamp(static_cast<int>((x - x0_) * invCell_), 0, nx_ - 1); }
-    int cellY(double y) const { return std::clamp(static_cast<int>((y - y0_) * invCell_), 0, ny_ - 1); }
+    int cellX(double x) const
+    {
+        return static_cast<int>(std::clamp(static_cast<long>(std::floor(x * invCell_)) - gx0_, 0L, static_cast<long>(nx_ - 1)));
+    }
+    int cellY(double y) const
+    {
+        return static_cast<int>(std::clamp(static_cast<long>(std::floor(y * invCell_)) - gy0_, 0L, static_cast<long>(ny_ - 1)));
+    }
 
     //- Bin the particles; afterwards order() sorts them by cell
     void build(const std::vector<double>& x, const std::vector<double>& y)
