@@ -55,6 +55,33 @@ TEST(Solver, StillWaterStaysHydrostaticPressureInterpolation)
     EXPECT_LT(maxFluidSpeed(s), 0.02 * std::sqrt(9.81 * H));
 }
 
+TEST(Solver, StillWaterStaysHydrostaticWithDensityDiffusion)
+{
+    // delta-SPH with the hydrostatic correction must not drive the column
+    // away from rho g (H - y): same tolerances as without it
+    SphSolver s = sphtest::makeTankSolver(0.02, BoundaryType::pressureInterpolation);
+    s.data().schemes.densityDiffusion = true;
+    run(s, 1.0);
+    const double H = 0.3, ref = 1000 * 9.81 * H;
+    EXPECT_NEAR(bottomWallPressure(s, 0.4) / ref, 1.0, 0.02);
+    EXPECT_LT(maxFluidSpeed(s), 0.02 * std::sqrt(9.81 * H));
+}
+
+TEST(Solver, DensityDiffusionWithoutHydrostaticCorrectionDrifts)
+{
+    // the control: the plain Molteni-Colagrossi term diffuses the hydrostatic
+    // density gradient itself; the bottom pressure then falls measurably
+    // (> 0.5 %) below rho g H within 1 s. This is why the correction is on
+    // by default, and it shows the test above can fail.
+    SphSolver s = sphtest::makeTankSolver(0.02, BoundaryType::pressureInterpolation);
+    s.data().schemes.densityDiffusion = true;
+    s.data().schemes.diffusionHydrostatic = false;
+    s.data().schemes.diffusionDelta = 0.5;
+    run(s, 1.0);
+    const double ref = 1000 * 9.81 * 0.3;
+    EXPECT_GT(std::abs(bottomWallPressure(s, 0.4) / ref - 1.0), 0.005);
+}
+
 TEST(Solver, StillWaterStaysPutDynamicBoundary)
 {
     SphSolver s = sphtest::makeTankSolver(0.02, BoundaryType::dynamic);

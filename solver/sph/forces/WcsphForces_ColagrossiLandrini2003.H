@@ -39,6 +39,7 @@
 #pragma once
 
 #include "SolverData.H"
+#include "DensityDiffusion_MolteniColagrossi2009.H"
 #include "ViscositySwitch_ColagrossiLandrini2003.H"
 
 #include <cmath>
@@ -46,7 +47,7 @@
 namespace sph
 {
 
-template<class Kernel, bool WithXsph, bool DynamicWalls, bool WithSwitch>
+template<class Kernel, bool WithXsph, bool DynamicWalls, bool WithSwitch, bool WithDiffusion>
 void computeRates(SolverData& d, const Kernel& K)
 {
     auto& P = d.p;
@@ -64,6 +65,10 @@ void computeRates(SolverData& d, const Kernel& K)
     const double* m = P.m.data(); const double* c = d.c.data(); const double* kk = P.k.data();
     double* kNext = d.k.data();
     const double floorC = 1e-4 / h;
+    const double delta = d.schemes.diffusionDelta;
+    const bool hydro = d.schemes.diffusionHydrostatic;
+    const std::int32_t* phase = P.phase.data();
+    const auto& phases = d.phases.phases();
     const std::uint8_t* kind = P.kind.data();
     double* ax = P.ax.data(); double* ay = P.ay.data(); double* drho = P.drho.data();
     double* xu = d.xu.data(); double* xv = d.xv.data();
@@ -78,6 +83,11 @@ void computeRates(SolverData& d, const Kernel& K)
         const double ra = rho[a], pa = p[a], ca = c[a], ka = kk[a];
         double sdrho = 0, sax = 0, say = 0, sxu = 0, sxv = 0;
         double Lxx = 0, Lxy = 0, Lyx = 0, Lyy = 0;
+        double sdiff = 0;
+        const std::int32_t pha = phase[a];
+        // hydrostatic density difference per unit g.(r_b - r_a): rho0 / c0^2
+        const double rhoHFactor = (WithDiffusion && fluid && hydro)
+                                ? phases[pha].rho0 / (phases[pha].c0 * phases[pha].c0) : 0.0;
 
         d.cells.forEachNeighbourRange(xa, ya, [&](std::size_t b0, std::size_t b1) {
             for (std::size_t b = b0; b < b1; ++b)
@@ -108,6 +118,14 @@ void computeRates(SolverData& d, const Kernel& K)
                     Lxx -= uabx * vF * rx; Lxy -= uabx * vF * ry;
                     Lyx -= uaby * vF * rx; Lyy -= uaby * vF * ry;
                 }
+                if constexpr (WithDiffusion)
+                {
+                    if (kind[b] == 0 && phase[b] == pha)
+                    {
+                        const double rH = rhoHFactor * (gx * (-rx) + gy * (-ry));   // g.(r_b - r_a)
+                        sdiff += mb / rb * F * (rb - ra - rH);
+                    }
+                }
                 if constexpr (WithXsph)
                 {
                     if (kind[b] == 0)
@@ -122,6 +140,7 @@ void computeRates(SolverData& d, const Kernel& K)
         drho[a] = ra * sdrho;
         if (fluid)
         {
+            if constexpr (WithDiffusion) drho[a] += densityDiffusionRate(sdiff, delta, h, phases[pha].c0);
             ax[a] = sax + gx;
             ay[a] = say + gy;
             if constexpr (WithXsph) { xu[a] = eps * sxu; xv[a] = eps * sxv; }

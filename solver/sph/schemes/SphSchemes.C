@@ -11,7 +11,7 @@ SphSchemes SphSchemes::read(const std::filesystem::path& caseDir)
 SphSchemes SphSchemes::fromDictionary(const Dictionary& d)
 {
     d.checkKeys({"particleSpacing", "hByDx", "kernel", "artificialViscosity", "XSPH",
-                 "densityReinitialisation", "boundary", "domain"});
+                 "densityReinitialisation", "densityDiffusion", "boundary", "domain"});
     SphSchemes s;
     s.dx = d.getInRange<double>("particleSpacing", 1e-9, 1e3);
     s.hByDx = d.getOrDefaultInRange<double>("hByDx", 1.3, 0.5, 3.0);
@@ -31,6 +31,16 @@ SphSchemes SphSchemes::fromDictionary(const Dictionary& d)
         const Dictionary& x = d.subDict("XSPH");
         x.checkKeys({"epsilon"});
         s.xsphEpsilon = x.getInRange<double>("epsilon", 0.0, 1.0);
+    }
+    if (d.found("densityDiffusion"))
+    {
+        const Dictionary& r = d.subDict("densityDiffusion");
+        const std::string t = r.getChoice("type", {"none", "MolteniColagrossi2009"});
+        s.densityDiffusion = t != "none";
+        r.checkKeys(s.densityDiffusion ? std::vector<std::string>{"type", "delta", "hydrostaticCorrection"}
+                                       : std::vector<std::string>{"type"});
+        s.diffusionDelta = r.getOrDefaultInRange<double>("delta", 0.1, 0.0, 1.0);
+        s.diffusionHydrostatic = r.getOrDefault<bool>("hydrostaticCorrection", true);
     }
     if (d.found("densityReinitialisation"))
     {

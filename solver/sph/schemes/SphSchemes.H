@@ -34,6 +34,11 @@ struct SphSchemes
     // XSPH (Monaghan 1994)
     double xsphEpsilon = 0.0;
 
+    // density diffusion (delta-SPH, beyond the paper)
+    bool densityDiffusion = false;
+    double diffusionDelta = 0.1;
+    bool diffusionHydrostatic = true;
+
     // density re-initialisation (Colagrossi & Landrini 2003)
     ReinitType reinit = ReinitType::MLS;
     int reinitInterval = 20;

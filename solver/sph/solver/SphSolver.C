@@ -13,6 +13,25 @@
 namespace sph
 {
 
+namespace
+{
+
+template<class F>
+void withBool(bool b, F&& f)
+{
+    if (b) f(std::true_type{}); else f(std::false_type{});
+}
+
+//- Call f with std::bool_constant arguments for four run-time bools
+template<class F>
+void withBools(bool a, bool b, bool c, bool d, F&& f)
+{
+    withBool(a, [&](auto A) { withBool(b, [&](auto B) { withBool(c, [&](auto C) {
+        withBool(d, [&](auto D) { f(A, B, C, D); }); }); }); });
+}
+
+} // namespace
+
 SphSolver::SphSolver(ParticleSet particles, StateInfo info, SphSchemes schemes,
                      PhaseProperties phases, Vector2 g)
 {
@@ -166,17 +185,14 @@ void SphSolver::forces()
     const bool xsph = d_.schemes.xsphEpsilon > 0.0;
     const bool dyn = boundary_->wallsIntegrateDensity();
     const bool sw = d_.schemes.viscositySwitch && d_.schemes.alpha > 0.0;
+    const bool diff = d_.schemes.densityDiffusion;
     withKernel(d_.schemes.kernel, d_.schemes.h, [&](const auto& K) {
         using Kt = std::decay_t<decltype(K)>;
-        // the model choices become template arguments: no branch in the pair loop
-        auto run = [&](auto X, auto D, auto S) {
-            computeRates<Kt, decltype(X)::value, decltype(D)::value, decltype(S)::value>(d_, K);
-        };
-        using T = std::true_type; using F = std::false_type;
-        if (xsph) { if (dyn) { if (sw) run(T{}, T{}, T{}); else run(T{}, T{}, F{}); }
-                    else     { if (sw) run(T{}, F{}, T{}); else run(T{}, F{}, F{}); } }
-        else      { if (dyn) { if (sw) run(F{}, T{}, T{}); else run(F{}, T{}, F{}); }
-                    else     { if (sw) run(F{}, F{}, T{}); else run(F{}, F{}, F{}); } }
+        // the model choices become template arguments: no branch on a model
+        // choice in the pair loop (16 instantiations per kernel)
+        withBools(xsph, dyn, sw, diff, [&](auto X, auto D, auto S, auto Df) {
+            computeRates<Kt, decltype(X)::value, decltype(D)::value, decltype(S)::value, decltype(Df)::value>(d_, K);
+        });
     });
     d_.p.k.swap(d_.k);   // k^{n+1} for the next step (lagged switch)
 }
