@@ -437,6 +437,33 @@ TEST(WaveGauges, DrySubmergedAndTwoPhase)
     EXPECT_EQ(gaugesOf(l, 1).lastValues()[0], 0.5);
 }
 
+// scan fromBottom: the top of the column standing on the floor. A lattice
+// column of depth H gives H within dx/4 (the colour crossing refines it;
+// measured 0.001 dx); a blob of
+// water flying 0.1 m above it is ignored (fromTop would report its top);
+// a film one particle thick is seen (dx), where the floor-truncated colour
+// function sees nothing; no particle near the floor gives ymin.
+TEST(WaveGauges, FromBottomColumnFilmAndJet)
+{
+    TmpDir tmp;
+    const double H = 0.2;
+    SolverData d = emptyData();
+    addWater(d, 0.3, H);                                   // 0 <= x <= 0.3
+    for (int i = 0; i < 30; ++i)                           // film 0.3 < x < 0.6, one row
+        d.p.push(0.3 + (i + 0.5) * dx, 0.5 * dx, rho0 * dx * dx, rho0, ParticleKind::fluid, 0);
+    for (int j = 0; j < 4; ++j)                            // blob above the column
+        for (int i = 0; i < 10; ++i)
+            d.p.push(0.1 + (i + 0.5) * dx, H + 0.1 + (j + 0.5) * dx, rho0 * dx * dx, rho0, ParticleKind::fluid, 0);
+    auto l = build("b { type waveGauges; x (0.15 0.45 0.8); yRange (0 1); scan fromBottom; }"
+                   "t { type waveGauges; x (0.15); yRange (0 1); }", d, tmp.path);
+    l.execute(d, true);
+    const auto& v = gaugesOf(l, 0).lastValues();
+    EXPECT_NEAR(v[0], H, 0.25 * dx) << "column";
+    EXPECT_NEAR(v[1], dx, 1e-12) << "one-particle film";
+    EXPECT_EQ(v[2], 0.0) << "dry";
+    EXPECT_NEAR(gaugesOf(l, 1).lastValues()[0], H + 0.1 + 4 * dx, 0.25 * dx) << "fromTop sees the blob";
+}
+
 TEST(WaveGauges, BadInput)
 {
     TmpDir tmp;

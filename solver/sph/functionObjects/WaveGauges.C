@@ -151,6 +151,23 @@ WaveGauges::WaveGauges(const std::string& name, const Dictionary& dict, const So
 }
 
 
+double WaveGauges::connectedColumnTop(double x, double y0, double y1, double dx)
+{
+    // particles of the gauge's phase in the strip |x_b - x| <= 1.5 dx (about
+    // three per row), walked up from the floor while the gaps stay below
+    // 2 dx: the top particle of the water column standing on the floor
+    strip_.clear();
+    const auto& xs = search_.x();
+    const auto& ys = search_.y();
+    for (std::size_t k = 0; k < xs.size(); ++k)
+        if (std::abs(xs[k] - x) <= 1.5 * dx && ys[k] >= y0 - 0.5 * dx && ys[k] <= y1) strip_.push_back(ys[k]);
+    std::sort(strip_.begin(), strip_.end());
+    if (strip_.empty() || strip_.front() > y0 + 1.5 * dx) return y0;    // dry
+    double top = strip_.front();
+    for (std::size_t k = 1; k < strip_.size() && strip_[k] - top <= 2.0 * dx; ++k) top = strip_[k];
+    return top;
+}
+
 void WaveGauges::sample(const SolverData& d)
 {
     const ParticleSet& p = d.p;
@@ -188,25 +205,24 @@ void WaveGauges::sample(const SolverData& d)
             double elevation = y0;                       // dry line
             if (fromBottom_)
             {
-                // the top of the liquid connected to the gauge's foot: start
-                // half a spacing above y0 (the first particle row over a floor)
-                double yPrev = std::min(y0 + 0.5 * sc.dx, y1), cPrev = colour(g.x, yPrev);
-                if (cPrev >= 0.5)
+                const double top = connectedColumnTop(g.x, y0, y1, sc.dx);
+                double e = top <= y0 ? y0 : std::min(top + 0.5 * sc.dx, y1);
+                // a column thick enough for the colour function (whose floor
+                // truncation is gone 2h above y0): refine to its C = 0.5 crossing,
+                // scanned up from below the top particle
+                double yPrev = top - sc.dx;
+                if (top > y0 && yPrev > y0 + sc.support)
                 {
-                    elevation = y1;                      // wet up to the top
-                    for (double y = yPrev + dy; y <= y1 + 1e-12 * std::abs(y1); y += dy)
+                    double cPrev = colour(g.x, yPrev);
+                    for (double y = yPrev + dy; cPrev >= 0.5 && y <= std::min(top + 2.0 * sc.dx, y1); y += dy)
                     {
                         const double c = colour(g.x, y);
-                        if (c < 0.5)
-                        {
-                            elevation = yPrev + (cPrev - 0.5) / (cPrev - c) * (y - yPrev);
-                            break;
-                        }
+                        if (c < 0.5) { e = yPrev + (cPrev - 0.5) / (cPrev - c) * (y - yPrev); break; }
                         yPrev = y;
                         cPrev = c;
                     }
                 }
-                values_[gi] = elevation;
+                values_[gi] = e;
                 continue;
             }
             double yPrev = y1, cPrev = colour(g.x, y1);

@@ -24,11 +24,16 @@
   a detached sheet thicker than about one particle layer is taken as the
   surface, as a real gauge would see it.
 
-  `scan fromBottom;` instead finds the top of the liquid connected to the
-  gauge's foot: from ymin + dx/2 upwards, the first C = 0.5 crossing. It
-  ignores whatever flies above that column (the falling jets of a dam break
-  over a gauge), as a resistance wave probe does whose wetted length starts
-  at the floor; a foot with C < 0.5 gives ymin (dry).
+  `scan fromBottom;` instead gives the top of the water column standing on
+  the gauge's foot, as a resistance wave probe whose wetted length starts at
+  the floor: the particles of the phase within 1.5 dx of the line are
+  walked up from ymin while the vertical gaps stay below 2 dx; the column's
+  top is that top particle's y + dx/2, refined to the C = 0.5 crossing just
+  above it where the column is deeper than 2h (there the floor no longer
+  truncates the colour). It ignores what flies above the column (the
+  falling jets of a dam break) and sees thin layers down to one particle,
+  which the floor-truncated colour function misses. No particle within
+  1.5 dx of ymin gives ymin (dry).
 
   The elevation is absolute (the y coordinate of the surface [m]). A dry
   line (C < 0.5 everywhere) gives ymin; a line submerged up to ymax gives
@@ -83,6 +88,10 @@ private:
     SampleTable* table_ = nullptr;
     std::vector<double> values_;
     ParticleSubsetSearch search_;
+    std::vector<double> strip_;
+
+    //- scan fromBottom: top of the connected column on the line x
+    double connectedColumnTop(double x, double y0, double y1, double dx);
 };
 
 } // namespace sph

@@ -7,7 +7,9 @@ Errors written to postProcessing/validation.dat:
                            names (gauge 1: t* 3.0-5.5, gauge 2: t* 2.3-6.3), within
                            the simulated time
   p1PeakRatio              first impact peak (t* 2.4-3.6) / measured peak 0.684 rho g H
-                           (the SPH signal low-passed over 0.01 s first)
+                           (the SPH signal averaged over the 90 mm sensor face and
+                           low-passed over 0.01 s first)
+  pMeanRatio               mean wall pressure over t* 3-5.5 / measured mean there
 Plots: zhou1999Gauges.png, zhou1999Snapshots.png (the paper's instants, nearest
 written times).
 """
@@ -31,7 +33,8 @@ _, pw = sphtools.postprocessing(".", "wallPressure", "p")
 ts = gauges[:, 0] / TS
 h1, h2 = gauges[:, 1] / H, gauges[:, 2] / H
 tp = pw[:, 0] / TS
-p = np.nan_to_num(pw[:, 1], nan=0.0) / (RHO * G * H)
+# the sensor-face average of the probes (the 90 mm transducer integrates over its face)
+p = np.nanmean(np.where(np.isfinite(pw[:, 1:]), pw[:, 1:], 0.0), axis=1) / (RHO * G * H)
 
 def experiment(name):
     d = sphtools.read_csv(name)
@@ -57,6 +60,8 @@ win = max(1, int(round(0.01 / max(np.median(np.diff(pw[:, 0])), 1e-9))))
 ps = np.convolve(p, np.ones(win) / win, mode="same")
 sel = (tp >= 2.4) & (tp <= 3.6)
 p1_ratio = float(ps[sel].max() / 0.684) if sel.any() else float("nan")
+selm = (ept >= 3.0) & (ept <= min(5.5, tp.max()))
+pm_ratio = float(np.mean(np.interp(ept[selm], tp, p)) / np.mean(ep[selm] / (RHO * G * H))) if selm.any() else float("nan")
 
 plt = sphtools.matplotlib_pyplot()
 fig, ax = plt.subplots(3, 1, figsize=(9, 10), sharex=True)
@@ -68,7 +73,9 @@ ax[1].set_ylabel("H2: h / H"); ax[1].set_title(f"gauge 2 (x = 2.228 m): RMS erro
 ax[2].plot(tp, p, "b-", lw=0.5, alpha=0.5, label="raw")
 ax[2].plot(tp, ps, "b-", label="0.01 s running mean")
 ax[2].plot(ept, ep / (RHO * G * H), "k.", ms=3, label="Zhou et al. (1999)")
-ax[2].set_ylabel(r"$p / \rho g H$"); ax[2].set_title(f"right wall, y = 0.16 m: first peak / measured = {p1_ratio:.2f}")
+ax[2].set_ylabel(r"$p / \rho g H$")
+ax[2].set_title(f"right wall, sensor 0.115-0.205 m: first peak / measured = {p1_ratio:.2f}, mean t* 3-5.5 / measured = {pm_ratio:.2f}")
+ax[2].set_ylim(-1.0, 2.5)
 ax[2].set_xlabel(r"$t\sqrt{g/H}$")
 for a in ax:
     a.grid(alpha=0.3); a.legend(fontsize=8); a.set_xlim(0, 8)
@@ -93,7 +100,7 @@ run = sphtools.run_summary(".")
 path = sphtools.write_validation(".", {
     "case": "damBreak/zhou1999", "dx": dx, "particles": run["particles"], "steps": run["steps"],
     "wallTime": run["wallTime"], "particleStepsPerSecond": run["particleStepsPerSecond"],
-    "threads": run["threads"], "h1RmsError": h1_rms, "h2RmsError": h2_rms, "p1PeakRatio": p1_ratio,
+    "threads": run["threads"], "h1RmsError": h1_rms, "h2RmsError": h2_rms, "p1PeakRatio": p1_ratio, "pMeanRatio": pm_ratio,
     "tStarMax": float(ts.max()),
 })
 print("wrote zhou1999Gauges.png, zhou1999Snapshots.png and", path)
