@@ -37,8 +37,9 @@ SphSchemes SphSchemes::fromDictionary(const Dictionary& d)
         const Dictionary& r = d.subDict("densityDiffusion");
         const std::string t = r.getChoice("type", {"none", "MolteniColagrossi2009"});
         s.densityDiffusion = t != "none";
-        r.checkKeys(s.densityDiffusion ? std::vector<std::string>{"type", "delta", "hydrostaticCorrection"}
-                                       : std::vector<std::string>{"type"});
+        // keys of every type of the model are known keys: a case switches
+        // `type` and keeps the other type's coefficients (OpenFOAM habit)
+        r.checkKeys({"type", "delta", "hydrostaticCorrection"});
         s.diffusionDelta = r.getOrDefaultInRange<double>("delta", 0.1, 0.0, 1.0);
         s.diffusionHydrostatic = r.getOrDefault<bool>("hydrostaticCorrection", true);
     }
@@ -54,14 +55,15 @@ SphSchemes SphSchemes::fromDictionary(const Dictionary& d)
         const Dictionary& b = d.subDict("boundary");
         const std::string t = b.getChoice("type", {"dynamic", "pressureInterpolation"});
         s.minWallDistance = b.getOrDefaultInRange<double>("minWallDistance", 0.25, 0.0, 0.5);
+        // the coefficients of either type are known keys (switching `type`
+        // keeps them, as in OpenFOAM); they are read only for their type
+        b.checkKeys({"type", "projectionDistance", "sensorRadius", "layerExtrapolation", "minWallDistance"});
         if (t == "dynamic")
         {
-            b.checkKeys({"type", "minWallDistance"});
             s.boundary = BoundaryType::dynamic;
         }
         else
         {
-            b.checkKeys({"type", "projectionDistance", "sensorRadius", "layerExtrapolation", "minWallDistance"});
             s.boundary = BoundaryType::pressureInterpolation;
             s.projectionDistance = b.getOrDefaultInRange<double>("projectionDistance", 3.0, 0.5, 10.0);
             s.sensorRadius = b.getOrDefaultInRange<double>("sensorRadius", 2.0, 0.1, 10.0);

@@ -1,0 +1,236 @@
+#include "ChebyshevFilterSeries.H"
+
+#include "Error.H"
+
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <sstream>
+
+namespace sph
+{
+namespace
+{
+
+std::string num(double v)
+{
+    char buf[40];
+    std::snprintf(buf, sizeof buf, "%.6g", v);
+    return buf;
+}
+
+std::string at(const std::string& source, std::size_t line) { return source + ":" + std::to_string(line) + ": "; }
+
+} // namespace
+
+
+void ChebyshevFilterSettings::check() const
+{
+    const bool byOrder = order != 0 || cutoff != 0;
+    const bool byBands = passband != 0 || stopband != 0;
+    if (byOrder && byBands)
+        throw UsageError("give either -order and -cutoff, or -passband and -stopband (with -attenuation), not both");
+    if (!byOrder && !byBands)
+        throw UsageError("no filter given: use -order N -cutoff Hz, or -passband Hz -stopband Hz");
+    if (byOrder)
+    {
+        if (order == 0) throw UsageError("-cutoff needs -order N (the filter order)");
+        if (cutoff == 0) throw UsageError("-order needs -cutoff Hz (the edge of the ripple band)");
+        if (order < 1 || order > 40) throw UsageError("-order " + std::to_string(order) + ": expected 1 to 40");
+        if (!(cutoff > 0) || !std::isfinite(cutoff)) throw UsageError("-cutoff " + num(cutoff) + ": expected > 0 Hz");
+    }
+    else
+    {
+        if (passband == 0) throw UsageError("-stopband needs -passband Hz (the passband edge)");
+        if (stopband == 0) throw UsageError("-passband needs -stopband Hz (the stopband edge)");
+        if (!(passband > 0) || !std::isfinite(passband))
+            throw UsageError("-passband " + num(passband) + ": expected > 0 Hz");
+        if (!(stopband > passband) || !std::isfinite(stopband))
+            throw UsageError("-stopband " + num(stopband) + ": expected above the passband edge " + num(passband)
+                             + " Hz");
+        if (!(attenuationDb > rippleDb) || !std::isfinite(attenuationDb))
+            throw UsageError("-attenuation " + num(attenuationDb) + ": expected above the ripple " + num(rippleDb)
+                             + " dB");
+    }
+    if (!(rippleDb > 0) || !std::isfinite(rippleDb)) throw UsageError("-ripple " + num(rippleDb) + ": expected > 0 dB");
+    if (!(dt >= 0) || !std::isfinite(dt)) throw UsageError("-dt " + num(dt) + ": expected > 0 s");
+}
+
+
+ChebyshevLowPass_Smith1997 ChebyshevFilterSettings::design(double fs) const
+{
+    if (order > 0) return ChebyshevLowPass_Smith1997(order, cutoff, rippleDb, fs);
+    const int n = ChebyshevLowPass_Smith1997::minimumOrder(passband, stopband, rippleDb, attenuationDb, fs);
+    return ChebyshevLowPass_Smith1997(n, passband, rippleDb, fs);
+}
+
+
+SeriesBlock filterSeriesBlock(const SeriesBlock& in, const ChebyshevFilterSettings& settings,
+                              const std::string& source, const std::string& blockName, std::ostream& log,
+                              FilteredBlockInfo* info)
+{
+    const std::size_t n = in.nRows();
+    const std::string where = blockName.empty() ? source : blockName;
+
+    // 1. checks
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        const double t = in.time[i];
+        if (!std::isfinite(t)) throw FatalError(at(source, in.line(i)) + "time is " + num(t) + ", expected a number");
+        if (i > 0 && !(t > in.time[i - 1]))
+            throw FatalError(at(source, in.line(i)) + "time " + num(t) + " is not after the previous time "
+                             + num(in.time[i - 1]) + " (line " + std::to_string(in.line(i - 1))
+                             + "): the time column must increase strictly");
+        for (std::size_t k = 0; k < in.values.size(); ++k)
+        {
+            const double v = in.values[k][i];
+            if (std::isinf(v))
+                throw FatalError(at(source, in.line(i)) + "column '" + in.valueName(k) + "' is " + num(v)
+                                 + ", expected a finite number");
+            if (std::isnan(v) && !settings.skipNaN)
+                throw FatalError(at(source, in.line(i)) + "column '" + in.valueName(k)
+                                 + "' is NaN (use -skipNaN to drop NaN samples before resampling)");
+        }
+    }
+    if (n < 2)
+        throw FatalError(where + ": " + std::to_string(n)
+                         + " sample(s); the filter needs a series (at least two samples to find the step, and at "
+                           "least its effective length to filter)");
+
+    // 2. grid
+    SeriesBlock out = in;
+    UniformGrid grid;
+    bool resampled = false;
+    std::string gridNote;
+    const double dtRegular = (in.time.back() - in.time.front()) / static_cast<double>(n - 1);
+    if (settings.dt == 0 && onUniformGrid(in.time, dtRegular, 1e-3))
+    {
+        grid = {in.time.front(), dtRegular, n};
+        gridNote = "regular input";
+    }
+    else
+    {
+        const double median = medianInterval(in.time);
+        const double dt = settings.dt > 0 ? settings.dt : median;
+        grid = uniformGrid(in.time.front(), in.time.back(), dt);
+        resampled = true;
+        gridNote = settings.dt > 0 ? "resampled by linear interpolation onto -dt"
+                                   : "resampled by linear interpolation: irregular input, median interval";
+        if (settings.dt > median * (1 + 1e-6))
+            log << "--> WARNING: " << where << ": -dt " << num(settings.dt) << " s is longer than the median sample "
+                << "interval " << num(median) << " s: linear interpolation onto it aliases content above "
+                << num(0.5 / settings.dt) << " Hz\n";
+        out.time.resize(grid.n);
+        for (std::size_t k = 0; k < grid.n; ++k) out.time[k] = grid.time(k);
+        out.lines.clear();
+    }
+    const double fs = 1.0 / grid.dt;
+
+    // 3. design
+    ChebyshevLowPass_Smith1997 filter = [&] {
+        try
+        {
+            return settings.design(fs);
+        }
+        catch (const FatalError& e)
+        {
+            throw FatalError(where + ": grid step " + num(grid.dt) + " s: " + e.what());
+        }
+    }();
+
+    std::string design = filter.describe();
+    if (settings.order == 0)
+    {
+        design += " (minimum order for passband " + num(settings.passband) + " Hz, stopband " + num(settings.stopband)
+                + " Hz, attenuation " + num(settings.attenuationDb) + " dB)";
+        log << where << ": designed order " << filter.order() << " (passband " << num(settings.passband)
+            << " Hz, stopband " << num(settings.stopband) << " Hz, ripple " << num(settings.rippleDb)
+            << " dB, attenuation " << num(settings.attenuationDb) << " dB at fs = " << num(fs) << " Hz; "
+            << num(-20 * std::log10(filter.magnitude(settings.stopband))) << " dB at the stopband edge per pass)\n";
+    }
+    const std::string mode = settings.causal ? "causal (one forward pass)"
+                                             : "zero-phase (forward-backward: magnitude |H|^2)";
+    const std::string comment = "chebyshevFilter: " + design + ", " + mode + ", grid step " + num(grid.dt) + " s ("
+                              + gridNote + "), " + std::to_string(grid.n) + " samples";
+    log << where << ": " << n << " samples, " << in.values.size() << " column(s); grid step " << num(grid.dt)
+        << " s (" << gridNote << "), " << grid.n << " samples on output, fs = " << num(fs) << " Hz; "
+        << filter.describe() << ", " << mode << "\n";
+
+    // 4. filter the columns
+    auto run = [&](std::span<const double> x, const std::string& column) {
+        if (x.size() < filter.minSamples())
+            throw FatalError(where + ": column '" + column + "': " + std::to_string(x.size())
+                             + " samples on the grid (step " + num(grid.dt) + " s), the filter (" + filter.describe()
+                             + ") needs at least " + std::to_string(filter.minSamples()) + " ("
+                             + num(filter.minSamples() * grid.dt) + " s: its effective length)");
+        return settings.causal ? filter.filterCausal(x) : filter.filterZeroPhase(x);
+    };
+    for (std::size_t k = 0; k < in.values.size(); ++k)
+    {
+        const auto& x = in.values[k];
+        std::vector<double> g;
+        if (settings.skipNaN)
+        {
+            std::vector<double> tt, xx;
+            for (std::size_t i = 0; i < n; ++i)
+                if (!std::isnan(x[i])) { tt.push_back(in.time[i]); xx.push_back(x[i]); }
+            if (tt.empty())
+            {
+                log << "--> WARNING: " << where << ": column '" << in.valueName(k)
+                    << "' has no finite sample; written as nan\n";
+                out.values[k].assign(grid.n, std::numeric_limits<double>::quiet_NaN());
+                continue;
+            }
+            g = interpolateLinear(tt, xx, out.time, 1e-9 * grid.dt);
+        }
+        else
+            g = resampled ? resampleLinear(in.time, x, grid) : x;
+
+        // the finite span (all of it unless skipNaN left NaN at the ends)
+        std::size_t b = 0, e = g.size();
+        while (b < e && std::isnan(g[b])) ++b;
+        while (e > b && std::isnan(g[e - 1])) --e;
+        const auto y = run(std::span<const double>(g).subspan(b, e - b), in.valueName(k));
+        std::copy(y.begin(), y.end(), g.begin() + static_cast<std::ptrdiff_t>(b));
+        out.values[k] = std::move(g);
+    }
+
+    if (info) *info = {grid, resampled, filter.order(), comment};
+    out.headerLines = in.headerLines;
+    out.lines.clear();
+    return out;
+}
+
+
+std::string filterSeriesStream(std::istream& is, const std::string& source, const ChebyshevFilterSettings& settings,
+                               std::ostream& log)
+{
+    settings.check();
+    const auto blocks = readSeriesBlocks(is, source);
+    std::size_t nData = 0;
+    for (const auto& b : blocks) nData += b.nRows() > 0;
+    if (nData == 0) throw FatalError(source + ": no data rows (expected rows 'time value ...')");
+
+    std::ostringstream os;
+    for (std::size_t i = 0; i < blocks.size(); ++i)
+    {
+        const auto& b = blocks[i];
+        if (b.nRows() == 0)
+        {
+            writeSeriesBlock(os, b, {});   // comment-only block: passed through
+            continue;
+        }
+        std::string name = source;
+        if (blocks.size() > 1)
+        {
+            name += ", block " + std::to_string(i + 1);
+            if (const auto t = b.title(); !t.empty()) name += " (" + t + ")";
+        }
+        FilteredBlockInfo info;
+        const SeriesBlock f = filterSeriesBlock(b, settings, source, name, log, &info);
+        writeSeriesBlock(os, f, {info.comment});
+    }
+    return os.str();
+}
+
+} // namespace sph
