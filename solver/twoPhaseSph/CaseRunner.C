@@ -130,6 +130,7 @@ int runCase(const ArgList& args)
             Info << " " << ph.name << " (rho0 " << ph.rho0 << ", gamma " << ph.gamma << ", B " << ph.B
                  << ", c0 " << ph.c0 << ")";
         Info << ", background pressure " << d.phases.backgroundPressure() << "\n"
+             << "Motion:    " << (solver.motion().active() ? "prescribed (constant/motionProperties)" : "none") << "\n"
              << "Threads:   " << omp_get_max_threads() << "\n\n";
     }
 

@@ -188,6 +188,8 @@ int main(int argc, char** argv)
         if (args.found("passband") && s.passband == 0) throw UsageError("-passband 0: expected > 0 Hz");
         if (args.found("stopband") && s.stopband == 0) throw UsageError("-stopband 0: expected > 0 Hz");
         if (args.found("dt") && !(s.dt > 0)) throw UsageError("-dt " + args.get("dt") + ": expected > 0 s");
+        if (args.found("attenuation") && !args.found("stopband"))
+            throw UsageError("-attenuation applies to the -passband/-stopband design only");
         s.check();
 
         printBanner(args.executable(), args);

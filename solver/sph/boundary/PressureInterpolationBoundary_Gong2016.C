@@ -86,8 +86,8 @@ void PressureInterpolationBoundary_Gong2016::updateWalls(SolverData& d)
         const std::size_t i = static_cast<std::size_t>(idx[segmentIds_[s]]);
         const double fx = P.wx[i], fy = P.wy[i], nx = P.nx[i], ny = P.ny[i];
         const double tx = -ny, ty = nx;
-        const Vector2& aw = d.groupAccel[P.group[i]];
-        const double gx = d.g[0] - aw[0], gy = d.g[1] - aw[1];
+        // effective gravity g - a_wall at the segment (moving tanks)
+        const double gx = d.g[0] - P.ax[i], gy = d.g[1] - P.ay[i];
         const double cx = fx + 0.5 * dist * nx, cy = fy + 0.5 * dist * ny;
         double sp = 0, sr = 0;
         std::uint32_t cnt = 0;
@@ -137,8 +137,7 @@ void PressureInterpolationBoundary_Gong2016::updateWalls(SolverData& d)
             pb = sp / ns;
             if (extrap)
             {
-                const Vector2& aw = d.groupAccel[P.group[b]];
-                const double gx = d.g[0] - aw[0], gy = d.g[1] - aw[1];
+                const double gx = d.g[0] - P.ax[b], gy = d.g[1] - P.ay[b];
                 pb += (sr / ns) * (gx * (x[b] - P.wx[b]) + gy * (y[b] - P.wy[b]));
             }
         }

@@ -77,7 +77,8 @@ void computeRates(SolverData& d, const Kernel& K)
     for (std::size_t a = 0; a < n; ++a)
     {
         const bool fluid = kind[a] == 0;
-        if (!fluid && !DynamicWalls) { ax[a] = ay[a] = drho[a] = 0.0; kNext[a] = 1.0; continue; }
+        // wall particles keep ax, ay: their prescribed acceleration (PrescribedMotion)
+        if (!fluid && !DynamicWalls) { drho[a] = 0.0; kNext[a] = 1.0; continue; }
 
         const double xa = x[a], ya = y[a], ua = u[a], va = v[a];
         const double ra = rho[a], pa = p[a], ca = c[a], ka = kk[a];
@@ -151,7 +152,6 @@ void computeRates(SolverData& d, const Kernel& K)
         }
         else
         {
-            ax[a] = ay[a] = 0.0;
             kNext[a] = 1.0;
         }
     }

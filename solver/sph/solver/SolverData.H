@@ -36,8 +36,6 @@ struct SolverData
     std::vector<double> sortBuf;
     std::vector<std::int64_t> indexOfId; //!< particle id -> current index
 
-    std::vector<Vector2> groupAccel;    //!< acceleration of each wall group (moving tanks, bodies)
-
     CellList cells;
     std::size_t nFluid = 0, nWall = 0;
 

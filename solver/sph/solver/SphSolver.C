@@ -54,7 +54,6 @@ SphSolver::SphSolver(ParticleSet particles, StateInfo info, SphSchemes schemes,
     auto& P = d_.p;
     d_.nFluid = 0;
     d_.nWall = 0;
-    std::int32_t nGroups = 0;
     for (std::size_t i = 0; i < P.size(); ++i)
     {
         if (P.phase[i] < 0 || static_cast<std::size_t>(P.phase[i]) >= d_.phases.size())
@@ -64,9 +63,7 @@ SphSolver::SphSolver(ParticleSet particles, StateInfo info, SphSchemes schemes,
         if (P.id[i] < 0 || static_cast<std::size_t>(P.id[i]) >= P.size())
             throw FatalError("particle ids must be 0..N-1 (found id " + std::to_string(P.id[i]) + ")");
         if (P.kind[i] == 0) ++d_.nFluid; else ++d_.nWall;
-        nGroups = std::max(nGroups, P.group[i] + 1);
     }
-    d_.groupAccel.assign(static_cast<std::size_t>(std::max(nGroups, 1)), Vector2{0.0, 0.0});
     d_.resizeScratch();
     setDomain();
     updateIndexOfId();
@@ -78,8 +75,17 @@ SphSolver::SphSolver(ParticleSet particles, StateInfo info, SphSchemes schemes,
 
 SphSolver SphSolver::fromCase(const std::filesystem::path& caseDir, ParticleSet p, StateInfo info)
 {
-    return SphSolver(std::move(p), std::move(info), SphSchemes::read(caseDir),
-                     PhaseProperties::read(caseDir), readGravity(caseDir));
+    const std::vector<std::string> groups = info.groupNames;
+    SphSolver s(std::move(p), std::move(info), SphSchemes::read(caseDir),
+                PhaseProperties::read(caseDir), readGravity(caseDir));
+    s.setMotion(PrescribedMotion::read(caseDir, groups));
+    return s;
+}
+
+void SphSolver::setMotion(PrescribedMotion m)
+{
+    motion_ = std::move(m);
+    motion_.setKinematics(d_, d_.info.time);
 }
 
 void SphSolver::setDomain()
@@ -222,6 +228,7 @@ void SphSolver::integrate(double dt)
         P.x[i] += (P.u[i] + cu) * dt;                      // eq. (13) + XSPH
         P.y[i] += (P.v[i] + cv) * dt;
     }
+    motion_.advance(d_, d_.info.time, dt);   // walls to t + dt
     guard_.apply(d_, dt);
 
     int failed = 0;

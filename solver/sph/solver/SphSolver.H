@@ -19,6 +19,7 @@
 
 #include "BoundaryTreatment.H"
 #include "Error.H"
+#include "PrescribedMotion.H"
 #include "SolverData.H"
 #include "WallPenetrationGuard.H"
 
@@ -41,6 +42,7 @@ class SphSolver
     SolverData d_;
     std::unique_ptr<BoundaryTreatment> boundary_;
     WallPenetrationGuard guard_;
+    PrescribedMotion motion_;
     std::vector<double> reinitBuf_;
     double densityMin_ = 0.5, densityMax_ = 2.0;   //!< sane range of rho/rho0
 
@@ -51,7 +53,12 @@ public:
     SphSolver(ParticleSet particles, StateInfo info, SphSchemes schemes,
               PhaseProperties phases, Vector2 g);
 
+    //- Prescribed wall motion (sets the walls' velocities and accelerations now)
+    void setMotion(PrescribedMotion m);
+    const PrescribedMotion& motion() const { return motion_; }
+
     //- Construct by reading system/sphSchemes, constant/phaseProperties, constant/g
+    //  and constant/motionProperties (optional)
     static SphSolver fromCase(const std::filesystem::path& caseDir, ParticleSet p, StateInfo info);
 
     double maxDeltaT(double maxCo) const;

@@ -1,0 +1,158 @@
+#include "PrescribedMotion.H"
+
+#include "Error.H"
+
+#include <cmath>
+#include <numbers>
+
+namespace sph
+{
+
+PrescribedMotion PrescribedMotion::read(const std::filesystem::path& caseDir,
+                                        const std::vector<std::string>& groupNames)
+{
+    const auto file = caseDir / "constant" / "motionProperties";
+    PrescribedMotion m;
+    m.moves_.assign(groupNames.size(), 0);
+    if (!std::filesystem::exists(file)) return m;
+    return fromDictionary(Dictionary::read(file), groupNames);
+}
+
+PrescribedMotion PrescribedMotion::fromDictionary(const Dictionary& dict, const std::vector<std::string>& groupNames)
+{
+    PrescribedMotion m;
+    m.moves_.assign(groupNames.size(), 0);
+    dict.checkKeys({"motion"});
+    if (!dict.found("motion")) return m;
+    const Dictionary& d = dict.subDict("motion");
+    const std::string t = d.getChoice("type", {"none", "oscillatingLinear", "oscillatingRotating", "table"});
+    if (t == "table")
+        d.fatal("type", "the 'table' motion is not implemented yet; use oscillatingLinear or oscillatingRotating");
+    if (t == "none")
+    {
+        d.checkKeys({"type", "patches", "amplitude", "omega", "period", "direction", "function", "origin", "rampTime"});
+        return m;
+    }
+    m.type_ = t == "oscillatingLinear" ? Type::oscillatingLinear : Type::oscillatingRotating;
+    if (m.type_ == Type::oscillatingLinear)
+        d.checkKeys({"type", "patches", "amplitude", "omega", "period", "direction", "function", "rampTime"});
+    else
+        d.checkKeys({"type", "patches", "amplitude", "omega", "period", "origin", "rampTime"});
+    m.amplitude_ = d.get<double>("amplitude");
+    if (d.found("omega") == d.found("period")) d.fatal("omega", "give exactly one of 'omega' [rad/s] or 'period' [s]");
+    m.omega_ = d.found("omega") ? d.getInRange<double>("omega", 0.0, 1e6)
+                                : 2.0 * std::numbers::pi / d.getInRange<double>("period", 1e-9, 1e9);
+    m.rampTime_ = d.getOrDefaultInRange<double>("rampTime", 0.0, 0.0, 1e9);
+    if (m.type_ == Type::oscillatingLinear)
+    {
+        const Vector2 e = d.getOrDefault<Vector2>("direction", Vector2{1, 0});
+        const double n = std::hypot(e[0], e[1]);
+        if (n <= 0) d.fatal("direction", "must not be (0 0)");
+        m.direction_ = {e[0] / n, e[1] / n};
+        m.cosine_ = d.getChoiceOrDefault("function", {"sin", "cos"}, "sin") == "cos";
+    }
+    else
+    {
+        m.origin_ = d.get<Vector2>("origin");
+    }
+    if (d.found("patches"))
+    {
+        for (const auto& name : d.get<std::vector<std::string>>("patches"))
+        {
+            bool found = false;
+            for (std::size_t g = 0; g < groupNames.size(); ++g)
+                if (groupNames[g] == name) { m.moves_[g] = 1; found = true; }
+            if (!found)
+            {
+                std::string list;
+                for (const auto& gn : groupNames) list += " " + gn;
+                d.fatal("patches", "no wall patch '" + name + "'; patches in 0/particles.h5:" + list);
+            }
+        }
+    }
+    else
+    {
+        m.moves_.assign(groupNames.size(), 1);
+    }
+    return m;
+}
+
+void PrescribedMotion::ramp(double t, double& r, double& r1, double& r2) const
+{
+    if (rampTime_ <= 0.0 || t >= rampTime_) { r = 1; r1 = r2 = 0; return; }
+    const double k = std::numbers::pi / rampTime_;
+    r = 0.5 * (1.0 - std::cos(k * t));
+    r1 = 0.5 * k * std::sin(k * t);
+    r2 = 0.5 * k * k * std::cos(k * t);
+}
+
+RigidState PrescribedMotion::state(double t) const
+{
+    RigidState s;
+    if (type_ == Type::none) return s;
+    double r, r1, r2;
+    ramp(t, r, r1, r2);
+    const double w = omega_, ph = w * t;
+    // f, f', f'' of the oscillation A sin or A cos
+    const double f = amplitude_ * (cosine_ ? std::cos(ph) : std::sin(ph));
+    const double f1 = amplitude_ * w * (cosine_ ? -std::sin(ph) : std::cos(ph));
+    const double f2 = -w * w * f;
+    const double q = r * f, q1 = r1 * f + r * f1, q2 = r2 * f + 2.0 * r1 * f1 + r * f2;
+    if (type_ == Type::oscillatingLinear)
+    {
+        s.X = {q * direction_[0], q * direction_[1]};
+        s.V = {q1 * direction_[0], q1 * direction_[1]};
+        s.A = {q2 * direction_[0], q2 * direction_[1]};
+    }
+    else
+    {
+        s.theta = q; s.omega = q1; s.alpha = q2;
+    }
+    return s;
+}
+
+void PrescribedMotion::setKinematics(SolverData& d, double t) const
+{
+    if (!active()) return;
+    auto& P = d.p;
+    const RigidState s = state(t), s0 = state(0.0);
+    // centre of rotation now: origin moved by X(t) - X(0)
+    const double cx = origin_[0] + s.X[0] - s0.X[0], cy = origin_[1] + s.X[1] - s0.X[1];
+    for (std::size_t i = 0; i < P.size(); ++i)
+    {
+        if (P.kind[i] == 0 || !moves(P.group[i])) continue;
+        const double rx = P.x[i] - cx, ry = P.y[i] - cy;
+        // v = V + omega z x r ; a = A + alpha z x r - omega^2 r
+        P.u[i] = s.V[0] - s.omega * ry;
+        P.v[i] = s.V[1] + s.omega * rx;
+        P.ax[i] = s.A[0] - s.alpha * ry - s.omega * s.omega * rx;
+        P.ay[i] = s.A[1] + s.alpha * rx - s.omega * s.omega * ry;
+    }
+}
+
+void PrescribedMotion::advance(SolverData& d, double t, double dt) const
+{
+    if (!active()) return;
+    auto& P = d.p;
+    const RigidState a = state(t), b = state(t + dt), s0 = state(0.0);
+    const double cax = origin_[0] + a.X[0] - s0.X[0], cay = origin_[1] + a.X[1] - s0.X[1];
+    const double cbx = origin_[0] + b.X[0] - s0.X[0], cby = origin_[1] + b.X[1] - s0.X[1];
+    const double dth = b.theta - a.theta;
+    const double c = std::cos(dth), s = std::sin(dth);
+    for (std::size_t i = 0; i < P.size(); ++i)
+    {
+        if (P.kind[i] == 0 || !moves(P.group[i])) continue;
+        double rx = P.x[i] - cax, ry = P.y[i] - cay;
+        P.x[i] = cbx + c * rx - s * ry;
+        P.y[i] = cby + s * rx + c * ry;
+        rx = P.wx[i] - cax; ry = P.wy[i] - cay;
+        P.wx[i] = cbx + c * rx - s * ry;
+        P.wy[i] = cby + s * rx + c * ry;
+        const double nx = P.nx[i], ny = P.ny[i];
+        P.nx[i] = c * nx - s * ny;
+        P.ny[i] = s * nx + c * ny;
+    }
+    setKinematics(d, t + dt);
+}
+
+} // namespace sph

@@ -1,0 +1,90 @@
+/*---------------------------------------------------------------------------*\
+  twoPhaseSph: PrescribedMotion
+
+  Rigid prescribed motion of wall patches (a sloshing tank), from
+  constant/motionProperties:
+
+      motion
+      {
+          type        oscillatingLinear;   // none | oscillatingLinear | oscillatingRotating
+          patches     (tank);              // optional: default every wall patch
+          // oscillatingLinear:   X(t) = r(t) A f(omega t) e,  f = sin or cos
+          amplitude   0.032;               // A [m]
+          omega       4.8332;              // [rad/s] (or: period [s])
+          direction   (1 0);               // e, normalised
+          function    cos;                 // sin | cos; default sin
+          // oscillatingRotating: theta(t) = r(t) theta0 sin(omega t) about origin
+          // origin (0.5 0); amplitude 0.05;  (theta0 [rad])
+          rampTime    0;                   // T_r [s]; r(t) = (1 - cos(pi t/T_r))/2 for t < T_r, else 1
+      }
+
+  The geometry made by makeBoundaryParticles is the position at t = 0: the
+  walls move by X(t) - X(0) and turn by theta(t) - theta(0) about the moving
+  origin, so X = A cos(omega t) starts at rest where the geometry is.
+  Positions, normals and foot points are advanced step by step with the
+  exact increments (a restart continues bitwise); velocities and
+  accelerations are the exact derivatives at each time (centripetal and
+  tangential terms included), so the pressure-interpolation boundary can
+  use the effective gravity g - a_wall.
+
+  The issue's `table` motion (t, x, y, theta from a file) is not implemented
+  yet: asking for it is an error that says so.
+\*---------------------------------------------------------------------------*/
+#pragma once
+
+#include "Dictionary.H"
+#include "SolverData.H"
+
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace sph
+{
+
+//- Kinematics of a rigid motion at one time
+struct RigidState
+{
+    Vector2 X{0, 0}, V{0, 0}, A{0, 0};   //!< translation of the origin and its derivatives
+    double theta = 0, omega = 0, alpha = 0;  //!< rotation angle and its derivatives
+};
+
+class PrescribedMotion
+{
+public:
+    enum class Type { none, oscillatingLinear, oscillatingRotating };
+
+private:
+    Type type_ = Type::none;
+    double amplitude_ = 0, omega_ = 0, rampTime_ = 0;
+    bool cosine_ = false;
+    Vector2 direction_{1, 0}, origin_{0, 0};
+    std::vector<int> groups_;            //!< moving wall groups
+    std::vector<char> moves_;            //!< per group
+
+    //- r(t), r', r'' of the ramp
+    void ramp(double t, double& r, double& r1, double& r2) const;
+
+public:
+    static PrescribedMotion read(const std::filesystem::path& caseDir, const std::vector<std::string>& groupNames);
+    static PrescribedMotion fromDictionary(const Dictionary& d, const std::vector<std::string>& groupNames);
+
+    bool active() const { return type_ != Type::none; }
+    Type type() const { return type_; }
+    const Vector2& origin() const { return origin_; }
+
+    //- Displacement of the origin and rotation at time t, with derivatives
+    RigidState state(double t) const;
+
+    bool moves(int group) const { return group >= 0 && group < static_cast<int>(moves_.size()) && moves_[group]; }
+
+    //- Set wall velocities and accelerations (P.u, P.v, P.ax, P.ay) at time t
+    void setKinematics(SolverData& d, double t) const;
+
+    //- Move the walls from t to t + dt (positions, normals, foot points),
+    //  then set their kinematics at t + dt
+    void advance(SolverData& d, double t, double dt) const;
+};
+
+} // namespace sph

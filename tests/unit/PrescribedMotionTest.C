@@ -1,0 +1,102 @@
+// Prescribed wall motion: exact kinematics (derivatives of the ramped
+// oscillation), rigid advance of positions and normals step by step, and a
+// rolled tank whose walls no fluid particle crosses.
+#include "PrescribedMotion.H"
+#include "TankFixture.H"
+
+#include <gtest/gtest.h>
+#include <cmath>
+
+using namespace sph;
+
+namespace
+{
+
+PrescribedMotion motion(const std::string& text)
+{
+    return PrescribedMotion::fromDictionary(Dictionary::parse(text, "constant/motionProperties"), {"tank"});
+}
+
+} // namespace
+
+TEST(PrescribedMotion, DerivativesMatchFiniteDifferences)
+{
+    // central differences of X and theta: O(e^2) ~ 1e-8 relative, hence 1e-6
+    for (const char* text : {"motion { type oscillatingLinear; amplitude 0.032; period 1.3; direction (3 4); function cos; rampTime 0.7; }",
+                             "motion { type oscillatingRotating; origin (0.5 0); amplitude 0.1; omega 3.09; rampTime 1; }"})
+    {
+        const PrescribedMotion m = motion(text);
+        ASSERT_TRUE(m.active());
+        const double e = 1e-5;
+        for (double t : {0.1, 0.5, 0.69, 0.9, 2.3})
+        {
+            const RigidState a = m.state(t - e), b = m.state(t), c = m.state(t + e);
+            for (int k = 0; k < 2; ++k)
+            {
+                EXPECT_NEAR(b.V[k], (c.X[k] - a.X[k]) / (2 * e), 1e-6) << text << " t " << t;
+                EXPECT_NEAR(b.A[k], (c.V[k] - a.V[k]) / (2 * e), 1e-6) << text << " t " << t;
+            }
+            EXPECT_NEAR(b.omega, (c.theta - a.theta) / (2 * e), 1e-6);
+            EXPECT_NEAR(b.alpha, (c.omega - a.omega) / (2 * e), 1e-6);
+        }
+        // the ramp starts the motion at rest
+        const RigidState z = m.state(0.0);
+        EXPECT_EQ(z.V[0], 0.0); EXPECT_EQ(z.omega, 0.0);
+    }
+    // direction is normalised; cos starts displaced by A along it
+    const RigidState s = motion("motion { type oscillatingLinear; amplitude 0.5; omega 1; direction (3 4); function cos; }").state(0);
+    EXPECT_NEAR(s.X[0], 0.3, 1e-15); EXPECT_NEAR(s.X[1], 0.4, 1e-15);
+}
+
+TEST(PrescribedMotion, AdvanceIsTheExactRigidMotion)
+{
+    SphSolver s = sphtest::makeTankSolver(0.02, BoundaryType::pressureInterpolation);
+    SolverData& d = s.data();
+    const PrescribedMotion m = motion("motion { type oscillatingRotating; origin (0.2 0); amplitude 0.2; period 2; }");
+    const ParticleSet p0 = d.p;
+    m.setKinematics(d, 0.0);
+    double t = 0;
+    for (int i = 0; i < 1000; ++i) { m.advance(d, t, 7.3e-4); t += 7.3e-4; }
+    const double th = m.state(t).theta, c = std::cos(th), sn = std::sin(th);
+    for (std::size_t i = 0; i < d.p.size(); ++i)
+    {
+        if (d.p.kind[i] == 0) { ASSERT_EQ(d.p.x[i], p0.x[i]); continue; }   // fluid untouched
+        const double rx = p0.x[i] - 0.2, ry = p0.y[i];
+        // 1000 incremental rotations: round-off ~1e-13 m
+        EXPECT_NEAR(d.p.x[i], 0.2 + c * rx - sn * ry, 1e-12);
+        EXPECT_NEAR(d.p.y[i], sn * rx + c * ry, 1e-12);
+        EXPECT_NEAR(std::hypot(d.p.nx[i], d.p.ny[i]), 1.0, 1e-12);
+        EXPECT_NEAR(d.p.u[i], -m.state(t).omega * d.p.y[i], 1e-12);
+    }
+}
+
+TEST(PrescribedMotion, BadInput)
+{
+    auto err = [](const std::string& text) {
+        try { motion(text); } catch (const FatalError& e) { return std::string(e.what()); }
+        return std::string("no error");
+    };
+    EXPECT_NE(err("motion { type table; }").find("not implemented"), std::string::npos);
+    EXPECT_NE(err("motion { type oscillatingLinear; amplitude 1; }").find("omega"), std::string::npos);
+    EXPECT_NE(err("motion { type oscillatingLinear; amplitude 1; omega 1; patches (lid); }").find("tank"), std::string::npos);
+    EXPECT_NE(err("motion { type oscillatingRotating; amplitude 1; omega 1; }").find("origin"), std::string::npos);
+    EXPECT_NE(err("motion { type spin; }").find("oscillatingRotating"), std::string::npos);
+}
+
+TEST(PrescribedMotion, RolledTankKeepsTheWaterInside)
+{
+    // roll 0.1 rad at 2 rad/s about the bottom centre for 1.5 s: no fluid
+    // particle may cross the moving walls (tank frame: 0 < x' < W, y' > 0)
+    SphSolver s = sphtest::makeTankSolver(0.02, BoundaryType::pressureInterpolation);
+    s.setMotion(motion("motion { type oscillatingRotating; origin (0.2 0); amplitude 0.1; omega 2; rampTime 0.5; }"));
+    while (s.time() < 1.5) s.step(s.maxDeltaT(0.3));
+    const double th = s.motion().state(s.time()).theta, c = std::cos(th), sn = std::sin(th);
+    const auto& P = s.particles();
+    for (std::size_t i = 0; i < P.size(); ++i)
+    {
+        if (P.kind[i] != 0) continue;
+        const double rx = P.x[i] - 0.2, ry = P.y[i];
+        const double xt = c * rx + sn * ry + 0.2, yt = -sn * rx + c * ry;   // tank frame
+        ASSERT_GT(xt, 0.0) << i; ASSERT_LT(xt, 0.4) << i; ASSERT_GT(yt, 0.0) << i;
+    }
+}
