@@ -8,7 +8,7 @@ Errors written to postProcessing/validation.dat:
                            the simulated time
   p1PeakRatio              first impact peak (t* 2.4-3.6) / measured peak 0.684 rho g H
                            (the SPH signal averaged over the 90 mm sensor face and
-                           low-passed over 0.01 s first)
+                           low-passed by the paper's Chebyshev filter first)
   pMeanRatio               mean wall pressure over t* 3-5.5 / measured mean there
 Plots: zhou1999Gauges.png, zhou1999Snapshots.png (the paper's instants, nearest
 written times).
@@ -55,9 +55,17 @@ def rms(te, he, lo, hi):
 
 h1_rms = rms(e1t, e1, 3.0, 5.5)
 h2_rms = rms(e2t, e2, 2.3, 6.3)
-# low-pass the SPH pressure with a 0.01 s running mean before taking the peak
-win = max(1, int(round(0.01 / max(np.median(np.diff(pw[:, 0])), 1e-9))))
-ps = np.convolve(p, np.ones(win) / win, mode="same")
+# the SPH pressure low-passed as in the paper (Allrun: chebyshevFilter, 10/20 Hz, 1 dB, zero
+# phase); without that file, a 0.01 s running mean
+filtered = os.path.join("postProcessing", "wallPressure", "0", "p.filtered")
+if os.path.exists(filtered):
+    _, pf = sphtools.read_probe_file(filtered)
+    ps = np.interp(pw[:, 0], pf[:, 0], np.nanmean(np.where(np.isfinite(pf[:, 1:]), pf[:, 1:], 0.0), axis=1)) / (RHO * G * H)
+    filter_label = "Chebyshev 10/20 Hz (the paper's filter)"
+else:
+    win = max(1, int(round(0.01 / max(np.median(np.diff(pw[:, 0])), 1e-9))))
+    ps = np.convolve(p, np.ones(win) / win, mode="same")
+    filter_label = "0.01 s running mean"
 sel = (tp >= 2.4) & (tp <= 3.6)
 p1_ratio = float(ps[sel].max() / 0.684) if sel.any() else float("nan")
 selm = (ept >= 3.0) & (ept <= min(5.5, tp.max()))
@@ -71,7 +79,7 @@ ax[0].set_ylabel("H1: h / H"); ax[0].set_title(f"gauge 1 (x = 2.725 m): RMS erro
 ax[1].plot(ts, h2, "b-"); ax[1].plot(e2t, e2 / H, "k.", ms=3)
 ax[1].set_ylabel("H2: h / H"); ax[1].set_title(f"gauge 2 (x = 2.228 m): RMS error t* 2.3-6.3 = {h2_rms:.3f} H")
 ax[2].plot(tp, p, "b-", lw=0.5, alpha=0.5, label="raw")
-ax[2].plot(tp, ps, "b-", label="0.01 s running mean")
+ax[2].plot(tp, ps, "b-", label=filter_label)
 ax[2].plot(ept, ep / (RHO * G * H), "k.", ms=3, label="Zhou et al. (1999)")
 ax[2].set_ylabel(r"$p / \rho g H$")
 ax[2].set_title(f"right wall, sensor 0.115-0.205 m: first peak / measured = {p1_ratio:.2f}, mean t* 3-5.5 / measured = {pm_ratio:.2f}")
