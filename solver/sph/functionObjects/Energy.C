@@ -20,6 +20,10 @@ Energy::Energy(const std::string& name, const Dictionary& dict, const SolverData
                        {"Energy of the fluid particles per unit depth [J/m]: kinetic sum 1/2 m |u|^2, "
                         "potential sum m (-g).r (zero at the origin), total = kinetic + potential"},
                        cols);
+    momentumTable_ = &addTable("momentum.dat",
+                               {"Mass [kg/m], momentum [kg/s] and centre of mass [m] of the fluid particles "
+                                "(sloshing: the centre of mass follows the antisymmetric modes)"},
+                               {"mass", "momentumX", "momentumY", "xCentre", "yCentre"});
 }
 
 
@@ -28,6 +32,7 @@ void Energy::sample(const SolverData& d)
     const ParticleSet& p = d.p;
     const double gx = d.g[0], gy = d.g[1];
     std::vector<double> ek(nPhases_ + 1, 0.0), ep(nPhases_ + 1, 0.0);
+    double mass = 0, px = 0, py = 0, mx = 0, my = 0;
     for (std::size_t i = 0; i < p.size(); ++i)
     {
         if (!p.isFluid(i)) continue;
@@ -35,6 +40,8 @@ void Energy::sample(const SolverData& d)
         const double e = -p.m[i] * (gx * p.x[i] + gy * p.y[i]);
         ek[0] += k;
         ep[0] += e;
+        mass += p.m[i]; px += p.m[i] * p.u[i]; py += p.m[i] * p.v[i];
+        mx += p.m[i] * p.x[i]; my += p.m[i] * p.y[i];
         const auto ph = static_cast<std::size_t>(p.phase[i]);
         if (nPhases_ > 0 && p.phase[i] >= 0 && ph < nPhases_)
         {
@@ -49,6 +56,7 @@ void Energy::sample(const SolverData& d)
         values_[3 * j + 2] = ek[j] + ep[j];
     }
     table_->writeRow(d.info.time, values_);
+    momentumTable_->writeRow(d.info.time, {mass, px, py, mass > 0 ? mx / mass : 0.0, mass > 0 ? my / mass : 0.0});
 }
 
 } // namespace sph

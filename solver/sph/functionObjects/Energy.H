@@ -21,7 +21,10 @@
 
   Output postProcessing/<name>/<startTime>/energy.dat with the columns
   kinetic potential total (all phases), and for a case with more than one
-  phase also kinetic_<phase> potential_<phase> total_<phase> per phase.
+  phase also kinetic_<phase> potential_<phase> total_<phase> per phase;
+  and momentum.dat with mass momentumX momentumY xCentre yCentre of all the
+  fluid (the centre of mass measures the antisymmetric sloshing modes
+  without the noise of a wave gauge).
 \*---------------------------------------------------------------------------*/
 #pragma once
 
@@ -50,6 +53,7 @@ private:
     std::size_t nPhases_ = 0;   //!< phases with their own columns (0 for one phase)
     SampleTable* table_ = nullptr;
     std::vector<double> values_;
+    SampleTable* momentumTable_ = nullptr;
 };
 
 } // namespace sph
