@@ -33,6 +33,7 @@
 #include <cstdint>
 #include <functional>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 namespace sph
@@ -113,7 +114,9 @@ struct ParticleSet
             a.swap(rbuf);
         });
         forEachInt([&](const char*, auto& a) {
-            auto tmp = a;
+            // one scratch per integer type, reused (no allocation per step)
+            static thread_local std::remove_reference_t<decltype(a)> tmp;
+            tmp.assign(a.begin(), a.end());
             for (std::size_t i = 0; i < order.size(); ++i) a[i] = tmp[order[i]];
         });
     }

@@ -41,26 +41,31 @@ void mlsReinitialise(SolverData& d, const Kernel& K, std::vector<double>& newRho
     const std::uint8_t* kind = P.kind.data();
     const std::int32_t* phase = P.phase.data();
     newRho.resize(n);
-    const double detTol = 1e-3;   // relative: det(A) vs det of the full-support value ~ (W0 h^2)^... (see below)
+    const double detTol = 1e-3;   // det of A (moments scaled by h) relative to A00^3
 
     #pragma omp parallel for schedule(static)
     for (std::size_t a = 0; a < n; ++a)
     {
         if (kind[a] != 0) { newRho[a] = rho[a]; continue; }
-        Eigen::Matrix3d A = Eigen::Matrix3d::Zero();
         const double xa = x[a], ya = y[a];
         const std::int32_t pha = phase[a];
-        d.cells.forEachNeighbourRange(xa, ya, [&](std::size_t b0, std::size_t b1) {
-            for (std::size_t b = b0; b < b1; ++b)
-            {
-                if (kind[b] != 0 || phase[b] != pha) continue;
-                const double rx = xa - x[b], ry = ya - y[b];
-                const double r2 = rx * rx + ry * ry;
-                if (r2 >= sup2) continue;
-                const double wv = K.W(std::sqrt(r2)) * m[b] / rho[b];
-                const Eigen::Vector3d e(1.0, rx, ry);
-                A.noalias() += wv * e * e.transpose();
-            }
+        // f(b, rx, ry, W_ab) for the same-phase fluid neighbours b within the support
+        auto forEachNeighbour = [&](auto&& f) {
+            d.cells.forEachNeighbourRange(xa, ya, [&](std::size_t b0, std::size_t b1) {
+                for (std::size_t b = b0; b < b1; ++b)
+                {
+                    if (kind[b] != 0 || phase[b] != pha) continue;
+                    const double rx = xa - x[b], ry = ya - y[b];
+                    const double r2 = rx * rx + ry * ry;
+                    if (r2 >= sup2) continue;
+                    f(b, rx, ry, K.W(std::sqrt(r2)));
+                }
+            });
+        };
+        Eigen::Matrix3d A = Eigen::Matrix3d::Zero();
+        forEachNeighbour([&](std::size_t b, double rx, double ry, double w) {
+            const Eigen::Vector3d e(1.0, rx, ry);
+            A.noalias() += (w * m[b] / rho[b]) * e * e.transpose();
         });
         // Scale-free conditioning test: A with the moments divided by h.
         const double hh = K.h;
@@ -71,31 +76,15 @@ void mlsReinitialise(SolverData& d, const Kernel& K, std::vector<double>& newRho
         if (det > detTol * As(0, 0) * As(0, 0) * As(0, 0))
         {
             const Eigen::Vector3d beta = A.inverse().col(0);
-            d.cells.forEachNeighbourRange(xa, ya, [&](std::size_t b0, std::size_t b1) {
-                for (std::size_t b = b0; b < b1; ++b)
-                {
-                    if (kind[b] != 0 || phase[b] != pha) continue;
-                    const double rx = xa - x[b], ry = ya - y[b];
-                    const double r2 = rx * rx + ry * ry;
-                    if (r2 >= sup2) continue;
-                    num += m[b] * K.W(std::sqrt(r2)) * (beta[0] + beta[1] * rx + beta[2] * ry);
-                }
+            forEachNeighbour([&](std::size_t b, double rx, double ry, double w) {
+                num += m[b] * w * (beta[0] + beta[1] * rx + beta[2] * ry);
             });
             newRho[a] = num;
         }
         else if (A(0, 0) > 0.0)
         {
             // Shepard: sum m_b W_ab / sum V_b W_ab
-            d.cells.forEachNeighbourRange(xa, ya, [&](std::size_t b0, std::size_t b1) {
-                for (std::size_t b = b0; b < b1; ++b)
-                {
-                    if (kind[b] != 0 || phase[b] != pha) continue;
-                    const double rx = xa - x[b], ry = ya - y[b];
-                    const double r2 = rx * rx + ry * ry;
-                    if (r2 >= sup2) continue;
-                    num += m[b] * K.W(std::sqrt(r2));
-                }
-            });
+            forEachNeighbour([&](std::size_t b, double, double, double w) { num += m[b] * w; });
             newRho[a] = num / A(0, 0);
         }
         else
