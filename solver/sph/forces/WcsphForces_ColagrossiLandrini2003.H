@@ -73,7 +73,7 @@ void computeRates(SolverData& d, const Kernel& K)
     double* ax = P.ax.data(); double* ay = P.ay.data(); double* drho = P.drho.data();
     double* xu = d.xu.data(); double* xv = d.xv.data();
 
-    #pragma omp parallel for schedule(static)
+    #pragma omp parallel for schedule(dynamic, 256)   // walls and fluid cost differently: balance
     for (std::size_t a = 0; a < n; ++a)
     {
         const bool fluid = kind[a] == 0;

@@ -93,6 +93,14 @@ public:
     //- Permutation: sorted position -> index before sorting
     const std::vector<std::uint32_t>& order() const { return order_; }
 
+    //- After the caller reordered the particles with order(): the cell
+    //  ranges already fit the new order (same counts per cell), so only the
+    //  permutation becomes the identity (saves a second build)
+    void markSorted()
+    {
+        for (std::size_t i = 0; i < order_.size(); ++i) order_[i] = static_cast<std::uint32_t>(i);
+    }
+
     //- Whether the particles are already in cell order (no permute needed)
     bool isIdentity() const
     {

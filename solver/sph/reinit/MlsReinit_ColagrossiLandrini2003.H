@@ -43,7 +43,7 @@ void mlsReinitialise(SolverData& d, const Kernel& K, std::vector<double>& newRho
     newRho.resize(n);
     const double detTol = 1e-3;   // det of A (moments scaled by h) relative to A00^3
 
-    #pragma omp parallel for schedule(static)
+    #pragma omp parallel for schedule(dynamic, 256)   // walls and fluid cost differently: balance
     for (std::size_t a = 0; a < n; ++a)
     {
         if (kind[a] != 0) { newRho[a] = rho[a]; continue; }

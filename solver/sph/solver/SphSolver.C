@@ -113,6 +113,36 @@ void SphSolver::setDomain()
     d_.cells.setDomain(x0, y0, x1, y1, d_.schemes.support());
 }
 
+void SphSolver::sortByCell()
+{
+    auto& P = d_.p;
+    d_.cells.build(P.x, P.y);
+    if (d_.cells.isIdentity()) return;
+    // parallel gather of every field into the cell order
+    const auto& order = d_.cells.order();
+    const std::size_t n = order.size();
+    P.forEachReal([&](const char*, std::vector<double>& a) {
+        d_.sortBuf.resize(n);
+        #pragma omp parallel for schedule(static)
+        for (std::size_t i = 0; i < n; ++i) d_.sortBuf[i] = a[order[i]];
+        a.swap(d_.sortBuf);
+    });
+    P.forEachInt([&](const char*, auto& a) {
+        using V = std::remove_reference_t<decltype(a)>;
+        V* scratch = nullptr;                  // one reused buffer per integer type
+        if constexpr (std::is_same_v<V, std::vector<std::int32_t>>) scratch = &sortI32_;
+        else if constexpr (std::is_same_v<V, std::vector<std::uint8_t>>) scratch = &sortU8_;
+        else scratch = &sortI64_;
+        V& tmp = *scratch;
+        tmp.resize(n);
+        #pragma omp parallel for schedule(static)
+        for (std::size_t i = 0; i < n; ++i) tmp[i] = a[order[i]];
+        a.swap(tmp);
+    });
+    d_.cells.markSorted();
+    updateIndexOfId();
+}
+
 void SphSolver::updateIndexOfId()
 {
     const auto& P = d_.p;
@@ -148,13 +178,7 @@ double SphSolver::maxDeltaT(double maxCo) const
 void SphSolver::preSolve()
 {
     auto& P = d_.p;
-    d_.cells.build(P.x, P.y);
-    if (!d_.cells.isIdentity())
-    {
-        P.permute(d_.cells.order(), d_.sortBuf);
-        d_.cells.build(P.x, P.y);   // now identity: cell ranges refer to sorted indices
-        updateIndexOfId();
-    }
+    sortByCell();
 
     // predict level n (kick of the previous step's second half)
     const double hdt = 0.5 * d_.info.dt;
@@ -281,13 +305,7 @@ void SphSolver::postSolve()
         withKernel(d_.schemes.kernel, d_.schemes.h, [&](const auto& K) {
             // cell lists refer to the positions of level n; the particles have
             // moved by at most ~0.3 h since, so rebuild for an exact support.
-            d_.cells.build(d_.p.x, d_.p.y);
-            if (!d_.cells.isIdentity())
-            {
-                d_.p.permute(d_.cells.order(), d_.sortBuf);
-                d_.cells.build(d_.p.x, d_.p.y);
-                updateIndexOfId();
-            }
+            sortByCell();
             mlsReinitialise(d_, K, reinitBuf_);
         });
     }

@@ -23,6 +23,7 @@
 #include "SolverData.H"
 #include "WallPenetrationGuard.H"
 
+#include <cstdint>
 #include <filesystem>
 #include <memory>
 #include <stdexcept>
@@ -44,10 +45,15 @@ class SphSolver
     WallPenetrationGuard guard_;
     PrescribedMotion motion_;
     std::vector<double> reinitBuf_;
+    std::vector<std::int32_t> sortI32_;
+    std::vector<std::uint8_t> sortU8_;
+    std::vector<std::int64_t> sortI64_;
     double densityMin_ = 0.5, densityMax_ = 2.0;   //!< sane range of rho/rho0
 
     void setDomain();
     void updateIndexOfId();
+    //- Bin by cell and reorder the particles (parallel gather)
+    void sortByCell();
 
 public:
     SphSolver(ParticleSet particles, StateInfo info, SphSchemes schemes,
