@@ -53,7 +53,9 @@ std::vector<std::string> splitLines(const std::string& s)
     return out;
 }
 
-std::vector<std::string> words(const std::string& s)
+} // namespace
+
+std::vector<std::string> splitWords(const std::string& s)
 {
     std::vector<std::string> out;
     std::istringstream is(s);
@@ -62,7 +64,6 @@ std::vector<std::string> words(const std::string& s)
     return out;
 }
 
-} // namespace
 
 
 PostProcessingFile::PostProcessingFile(const fs::path& caseDir, const std::string& functionName,
@@ -177,7 +178,7 @@ PostProcessingData readPostProcessingFile(const fs::path& file)
         {
             if (!comments.empty())
             {
-                d.columnNames = words(comments.back());
+                d.columnNames = splitWords(comments.back());
                 comments.pop_back();
                 haveColumns = !d.columnNames.empty();
             }
@@ -185,7 +186,7 @@ PostProcessingData readPostProcessingFile(const fs::path& file)
             comments.clear();
         }
         std::vector<double> row;
-        for (const auto& w : words(line))
+        for (const auto& w : splitWords(line))
         {
             double v = 0.0;
             const char* b = w.data() + (w.size() > 1 && w[0] == '+' ? 1 : 0);
@@ -203,7 +204,7 @@ PostProcessingData readPostProcessingFile(const fs::path& file)
     }
     if (d.rows.empty() && !comments.empty())
     {
-        d.columnNames = words(comments.back());
+        d.columnNames = splitWords(comments.back());
         comments.pop_back();
         d.headerLines = comments;
     }

@@ -40,6 +40,9 @@
 namespace sph
 {
 
+//- The white-space separated words of a line (columns of a postProcessing row)
+std::vector<std::string> splitWords(const std::string& line);
+
 class PostProcessingFile
 {
 public:

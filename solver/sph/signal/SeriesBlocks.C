@@ -1,5 +1,7 @@
 #include "SeriesBlocks.H"
 
+#include "PostProcessingFile.H"
+
 #include "Error.H"
 
 #include <algorithm>
@@ -17,14 +19,6 @@ namespace
 
 constexpr std::size_t minWidth = 18;   // as PostProcessingFile / SampleTable
 
-std::vector<std::string> words(const std::string& s)
-{
-    std::vector<std::string> out;
-    std::istringstream is(s);
-    std::string w;
-    while (is >> w) out.push_back(w);
-    return out;
-}
 
 std::size_t firstNonBlank(const std::string& s)
 {
@@ -37,7 +31,7 @@ std::size_t firstNonBlank(const std::string& s)
 std::vector<std::string> commentWords(const std::string& line)
 {
     const std::size_t i = firstNonBlank(line);
-    return words(line.substr(i + 1));
+    return splitWords(line.substr(i + 1));
 }
 
 void finish(SeriesBlock& b)
@@ -123,7 +117,7 @@ std::vector<SeriesBlock> readSeriesBlocks(std::istream& is, const std::string& s
         }
 
         // a data row
-        const auto w = words(line);
+        const auto w = splitWords(line);
         std::vector<double> row;
         row.reserve(w.size());
         for (std::size_t k = 0; k < w.size(); ++k)
