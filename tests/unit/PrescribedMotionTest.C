@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 
 using namespace sph;
 
@@ -76,11 +78,65 @@ TEST(PrescribedMotion, BadInput)
         try { motion(text); } catch (const FatalError& e) { return std::string(e.what()); }
         return std::string("no error");
     };
-    EXPECT_NE(err("motion { type table; }").find("not implemented"), std::string::npos);
+    EXPECT_NE(err("motion { type table; }").find("file"), std::string::npos);
+    EXPECT_NE(err("motion { type table; file \"noSuchFile.dat\"; }").find("noSuchFile.dat"), std::string::npos);
     EXPECT_NE(err("motion { type oscillatingLinear; amplitude 1; }").find("omega"), std::string::npos);
     EXPECT_NE(err("motion { type oscillatingLinear; amplitude 1; omega 1; patches (lid); }").find("tank"), std::string::npos);
     EXPECT_NE(err("motion { type oscillatingRotating; amplitude 1; omega 1; }").find("origin"), std::string::npos);
     EXPECT_NE(err("motion { type spin; }").find("oscillatingRotating"), std::string::npos);
+}
+
+TEST(PrescribedMotion, TableFollowsTheSampledMotion)
+{
+    // x = A sin(w t), theta = th0 sin(w t) sampled every 0.01 s over 3 s and
+    // read back through natural cubic splines: in the interior the spline
+    // errors are O(h^4) in position, O(h^3) in velocity and O(h^2) in
+    // acceleration (h = 0.01: ~1e-9, ~1e-7 and ~1e-4 of the amplitudes)
+    const auto dir = std::filesystem::temp_directory_path() / "sphMotionTable";
+    std::filesystem::create_directories(dir / "constant");
+    const double A = 0.032, w = 2 * M_PI / 1.3, th0 = 0.05;
+    {
+        std::ofstream f(dir / "constant" / "tank.dat");
+        f << "# t x y theta\n";
+        for (int i = 0; i <= 300; ++i)
+        {
+            const double t = 0.01 * i;
+            f.precision(17);
+            f << t << " " << A * std::sin(w * t) << " 0 " << th0 * std::sin(w * t) << "\n";
+        }
+    }
+    const PrescribedMotion m = PrescribedMotion::fromDictionary(
+        Dictionary::parse("motion { type table; file \"constant/tank.dat\"; origin (0.5 0); }", "motionProperties"),
+        {"tank"}, dir);
+    for (double t : {0.3, 0.777, 1.234, 2.0})
+    {
+        const RigidState s = m.state(t);
+        EXPECT_NEAR(s.X[0], A * std::sin(w * t), 1e-8 * A) << t;
+        EXPECT_NEAR(s.V[0], A * w * std::cos(w * t), 1e-5 * A * w) << t;
+        EXPECT_NEAR(s.A[0], -A * w * w * std::sin(w * t), 2e-3 * A * w * w) << t;
+        EXPECT_NEAR(s.theta, th0 * std::sin(w * t), 1e-8 * th0) << t;
+        EXPECT_EQ(s.X[1], 0.0);
+    }
+    // after the table: the last values hold, at rest
+    const RigidState e = m.state(5.0);
+    EXPECT_NEAR(e.X[0], A * std::sin(w * 3.0), 1e-12);
+    EXPECT_EQ(e.V[0], 0.0);
+    // a non-monotonic table names its line
+    {
+        std::ofstream f(dir / "constant" / "bad.dat");
+        f << "0 0 0 0\n0.1 0 0 0\n0.05 0 0 0\n";
+    }
+    try
+    {
+        PrescribedMotion::fromDictionary(
+            Dictionary::parse("motion { type table; file \"constant/bad.dat\"; }", "motionProperties"), {"tank"}, dir);
+        FAIL() << "no error";
+    }
+    catch (const FatalError& err)
+    {
+        EXPECT_NE(std::string(err.what()).find("bad.dat:3"), std::string::npos) << err.what();
+    }
+    std::filesystem::remove_all(dir);
 }
 
 TEST(PrescribedMotion, RolledTankKeepsTheWaterInside)

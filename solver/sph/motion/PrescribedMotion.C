@@ -2,7 +2,10 @@
 
 #include "Error.H"
 
+#include <algorithm>
 #include <cmath>
+#include <fstream>
+#include <sstream>
 #include <numbers>
 
 namespace sph
@@ -15,10 +18,49 @@ PrescribedMotion PrescribedMotion::read(const std::filesystem::path& caseDir,
     PrescribedMotion m;
     m.moves_.assign(groupNames.size(), 0);
     if (!std::filesystem::exists(file)) return m;
-    return fromDictionary(Dictionary::read(file), groupNames);
+    return fromDictionary(Dictionary::read(file), groupNames, caseDir);
 }
 
-PrescribedMotion PrescribedMotion::fromDictionary(const Dictionary& dict, const std::vector<std::string>& groupNames)
+void PrescribedMotion::Spline::fit(std::vector<double> tt, std::vector<double> ff)
+{
+    t = std::move(tt);
+    f = std::move(ff);
+    const std::size_t n = t.size();
+    m.assign(n, 0.0);
+    if (n < 3) return;
+    // tridiagonal system for the second derivatives, natural ends (m = 0)
+    std::vector<double> c(n, 0.0), r(n, 0.0);
+    for (std::size_t i = 1; i + 1 < n; ++i)
+    {
+        const double h0 = t[i] - t[i - 1], h1 = t[i + 1] - t[i];
+        const double a = h0 / 6.0, b = (h0 + h1) / 3.0, cc = h1 / 6.0;
+        const double rhs = (f[i + 1] - f[i]) / h1 - (f[i] - f[i - 1]) / h0;
+        const double den = b - a * c[i - 1];
+        c[i] = cc / den;
+        r[i] = (rhs - a * r[i - 1]) / den;
+    }
+    for (std::size_t i = n - 2; i >= 1; --i)
+    {
+        m[i] = r[i] - c[i] * m[i + 1];
+        if (i == 1) break;
+    }
+}
+
+void PrescribedMotion::Spline::eval(double s, double& v, double& d1, double& d2) const
+{
+    const std::size_t n = t.size();
+    if (s <= t.front()) { v = f.front(); d1 = d2 = 0.0; return; }
+    if (s >= t.back()) { v = f.back(); d1 = d2 = 0.0; return; }
+    const std::size_t i = static_cast<std::size_t>(std::upper_bound(t.begin(), t.end(), s) - t.begin()) - 1;
+    const std::size_t j = std::min(i + 1, n - 1);
+    const double h = t[j] - t[i], A = (t[j] - s) / h, B = (s - t[i]) / h;
+    v = A * f[i] + B * f[j] + ((A * A * A - A) * m[i] + (B * B * B - B) * m[j]) * h * h / 6.0;
+    d1 = (f[j] - f[i]) / h - (3.0 * A * A - 1.0) / 6.0 * h * m[i] + (3.0 * B * B - 1.0) / 6.0 * h * m[j];
+    d2 = A * m[i] + B * m[j];
+}
+
+PrescribedMotion PrescribedMotion::fromDictionary(const Dictionary& dict, const std::vector<std::string>& groupNames,
+                                                  const std::filesystem::path& caseDir)
 {
     PrescribedMotion m;
     m.moves_.assign(groupNames.size(), 0);
@@ -26,34 +68,68 @@ PrescribedMotion PrescribedMotion::fromDictionary(const Dictionary& dict, const 
     if (!dict.found("motion")) return m;
     const Dictionary& d = dict.subDict("motion");
     const std::string t = d.getChoice("type", {"none", "oscillatingLinear", "oscillatingRotating", "table"});
-    if (t == "table")
-        d.fatal("type", "the 'table' motion is not implemented yet; use oscillatingLinear or oscillatingRotating");
     if (t == "none")
     {
-        d.checkKeys({"type", "patches", "amplitude", "omega", "period", "direction", "function", "origin", "rampTime"});
+        d.checkKeys({"type", "patches", "amplitude", "omega", "period", "direction", "function", "origin",
+                     "rampTime", "file"});
         return m;
     }
-    m.type_ = t == "oscillatingLinear" ? Type::oscillatingLinear : Type::oscillatingRotating;
-    if (m.type_ == Type::oscillatingLinear)
-        d.checkKeys({"type", "patches", "amplitude", "omega", "period", "direction", "function", "rampTime"});
-    else
-        d.checkKeys({"type", "patches", "amplitude", "omega", "period", "origin", "rampTime"});
-    m.amplitude_ = d.get<double>("amplitude");
-    if (d.found("omega") == d.found("period")) d.fatal("omega", "give exactly one of 'omega' [rad/s] or 'period' [s]");
-    m.omega_ = d.found("omega") ? d.getInRange<double>("omega", 0.0, 1e6)
-                                : 2.0 * std::numbers::pi / d.getInRange<double>("period", 1e-9, 1e9);
-    m.rampTime_ = d.getOrDefaultInRange<double>("rampTime", 0.0, 0.0, 1e9);
-    if (m.type_ == Type::oscillatingLinear)
+    if (t == "table")
     {
-        const Vector2 e = d.getOrDefault<Vector2>("direction", Vector2{1, 0});
-        const double n = std::hypot(e[0], e[1]);
-        if (n <= 0) d.fatal("direction", "must not be (0 0)");
-        m.direction_ = {e[0] / n, e[1] / n};
-        m.cosine_ = d.getChoiceOrDefault("function", {"sin", "cos"}, "sin") == "cos";
+        d.checkKeys({"type", "patches", "file", "origin"});
+        m.type_ = Type::table;
+        m.origin_ = d.getOrDefault<Vector2>("origin", Vector2{0, 0});
+        const std::filesystem::path file = caseDir / d.get<std::string>("file");
+        std::ifstream in(file);
+        if (!in) d.fatal("file", "cannot open " + file.string());
+        std::vector<double> tt, xx, yy, th;
+        std::string line;
+        int lineNo = 0;
+        while (std::getline(in, line))
+        {
+            ++lineNo;
+            const auto hash = line.find('#');
+            if (hash != std::string::npos) line.erase(hash);
+            std::istringstream is(line);
+            double a, b, c, e;
+            if (!(is >> a)) continue;   // blank or comment
+            if (!(is >> b >> c >> e) || !std::isfinite(a) || !std::isfinite(b) || !std::isfinite(c) || !std::isfinite(e))
+                throw FatalError(file.string() + ":" + std::to_string(lineNo)
+                                 + ": expected four numbers: t x y theta [s m m rad]");
+            if (!tt.empty() && !(a > tt.back()))
+                throw FatalError(file.string() + ":" + std::to_string(lineNo) + ": time " + std::to_string(a)
+                                 + " is not after the previous row's");
+            tt.push_back(a); xx.push_back(b); yy.push_back(c); th.push_back(e);
+        }
+        if (tt.size() < 2) throw FatalError(file.string() + ": a motion table needs at least two rows (t x y theta)");
+        m.tx_.fit(tt, xx);
+        m.ty_.fit(tt, yy);
+        m.tth_.fit(tt, th);
     }
     else
     {
-        m.origin_ = d.get<Vector2>("origin");
+        m.type_ = t == "oscillatingLinear" ? Type::oscillatingLinear : Type::oscillatingRotating;
+        if (m.type_ == Type::oscillatingLinear)
+            d.checkKeys({"type", "patches", "amplitude", "omega", "period", "direction", "function", "rampTime"});
+        else
+            d.checkKeys({"type", "patches", "amplitude", "omega", "period", "origin", "rampTime"});
+        m.amplitude_ = d.get<double>("amplitude");
+        if (d.found("omega") == d.found("period")) d.fatal("omega", "give exactly one of 'omega' [rad/s] or 'period' [s]");
+        m.omega_ = d.found("omega") ? d.getInRange<double>("omega", 0.0, 1e6)
+                                    : 2.0 * std::numbers::pi / d.getInRange<double>("period", 1e-9, 1e9);
+        m.rampTime_ = d.getOrDefaultInRange<double>("rampTime", 0.0, 0.0, 1e9);
+        if (m.type_ == Type::oscillatingLinear)
+        {
+            const Vector2 e = d.getOrDefault<Vector2>("direction", Vector2{1, 0});
+            const double n = std::hypot(e[0], e[1]);
+            if (n <= 0) d.fatal("direction", "must not be (0 0)");
+            m.direction_ = {e[0] / n, e[1] / n};
+            m.cosine_ = d.getChoiceOrDefault("function", {"sin", "cos"}, "sin") == "cos";
+        }
+        else
+        {
+            m.origin_ = d.get<Vector2>("origin");
+        }
     }
     if (d.found("patches"))
     {
@@ -90,6 +166,13 @@ RigidState PrescribedMotion::state(double t) const
 {
     RigidState s;
     if (type_ == Type::none) return s;
+    if (type_ == Type::table)
+    {
+        tx_.eval(t, s.X[0], s.V[0], s.A[0]);
+        ty_.eval(t, s.X[1], s.V[1], s.A[1]);
+        tth_.eval(t, s.theta, s.omega, s.alpha);
+        return s;
+    }
     double r, r1, r2;
     ramp(t, r, r1, r2);
     const double w = omega_, ph = w * t;

@@ -16,6 +16,10 @@
           // oscillatingRotating: theta(t) = r(t) theta0 sin(omega t) about origin
           // origin (0.5 0); amplitude 0.05;  (theta0 [rad])
           rampTime    0;                   // T_r [s]; r(t) = (1 - cos(pi t/T_r))/2 for t < T_r, else 1
+          // table: file "constant/tankMotion.dat"; origin (0.5 0);
+          //   columns t x y theta (s, m, m, rad), '#' comments; X = (x, y), theta
+          //   about origin, natural cubic splines in t (continuous accelerations);
+          //   before the first / after the last row the end values hold, at rest
       }
 
   The geometry made by makeBoundaryParticles is the position at t = 0: the
@@ -27,8 +31,6 @@
   tangential terms included), so the pressure-interpolation boundary can
   use the effective gravity g - a_wall.
 
-  The issue's `table` motion (t, x, y, theta from a file) is not implemented
-  yet: asking for it is an error that says so.
 \*---------------------------------------------------------------------------*/
 #pragma once
 
@@ -53,7 +55,16 @@ struct RigidState
 class PrescribedMotion
 {
 public:
-    enum class Type { none, oscillatingLinear, oscillatingRotating };
+    enum class Type { none, oscillatingLinear, oscillatingRotating, table };
+
+    //- Natural cubic spline through (t_i, f_i)
+    struct Spline
+    {
+        std::vector<double> t, f, m;   //!< knots, values, second derivatives
+        void fit(std::vector<double> tt, std::vector<double> ff);
+        //- value, first and second derivative at s (held constant outside)
+        void eval(double s, double& v, double& d1, double& d2) const;
+    };
 
 private:
     Type type_ = Type::none;
@@ -62,13 +73,16 @@ private:
     Vector2 direction_{1, 0}, origin_{0, 0};
     std::vector<int> groups_;            //!< moving wall groups
     std::vector<char> moves_;            //!< per group
+    Spline tx_, ty_, tth_;               //!< table motion
 
     //- r(t), r', r'' of the ramp
     void ramp(double t, double& r, double& r1, double& r2) const;
 
 public:
     static PrescribedMotion read(const std::filesystem::path& caseDir, const std::vector<std::string>& groupNames);
-    static PrescribedMotion fromDictionary(const Dictionary& d, const std::vector<std::string>& groupNames);
+    //- caseDir resolves a table's file name
+    static PrescribedMotion fromDictionary(const Dictionary& d, const std::vector<std::string>& groupNames,
+                                           const std::filesystem::path& caseDir = ".");
 
     bool active() const { return type_ != Type::none; }
     Type type() const { return type_; }
