@@ -105,22 +105,6 @@ struct ParticleSet
         });
     }
 
-    //- Reorder: new[i] = old[order[i]]
-    void permute(const std::vector<std::uint32_t>& order, std::vector<double>& rbuf)
-    {
-        rbuf.resize(order.size());
-        forEachReal([&](const char*, std::vector<double>& a) {
-            for (std::size_t i = 0; i < order.size(); ++i) rbuf[i] = a[order[i]];
-            a.swap(rbuf);
-        });
-        forEachInt([&](const char*, auto& a) {
-            // one scratch per integer type, reused (no allocation per step)
-            static thread_local std::remove_reference_t<decltype(a)> tmp;
-            tmp.assign(a.begin(), a.end());
-            for (std::size_t i = 0; i < order.size(); ++i) a[i] = tmp[order[i]];
-        });
-    }
-
     bool isFluid(std::size_t i) const { return kind[i] == static_cast<std::uint8_t>(ParticleKind::fluid); }
 };
 

@@ -11,17 +11,7 @@ srcDir="$(cd "${2:?usage: allrunScripts.sh <binDir> <sourceDir>}" && pwd -P)"
 tmp="$(mktemp -d)"
 trap 'rm -rf "$tmp"' EXIT
 
-nFail=0
-pass() { echo "PASS: $*"; }
-failed() { echo "FAIL: $*" >&2; nFail=$((nFail + 1)); }
-check() {  # check "description" command...
-    local what="$1"
-    shift
-    if "$@"; then pass "$what"; else failed "$what"; fi
-}
-contains() { grep -qF -- "$2" <<< "$1"; }
-lacks() { ! grep -qF -- "$2" <<< "$1"; }
-lacksLine() { ! grep -qx -- "$2" <<< "$1"; }
+. "$(dirname "${BASH_SOURCE[0]}")/../lib/cliFunctions"
 
 # A fake case and fake applications (in a bin dir that has no sphDictionary)
 fakeBin="$tmp/fakeBin"

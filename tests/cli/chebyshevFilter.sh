@@ -31,22 +31,7 @@ python=/usr/bin/python3   # Debian's, with numpy (not the pyenv one first on PAT
 tmp="$(mktemp -d)"
 trap 'rm -rf "$tmp"' EXIT
 
-nFail=0
-pass() { echo "PASS: $*"; }
-failed() { echo "FAIL: $*" >&2; nFail=$((nFail + 1)); }
-check() {  # check "description" command...
-    local what="$1"
-    shift
-    if "$@"; then pass "$what"; else failed "$what"; fi
-}
-contains() { grep -qF -- "$2" <<< "$1"; }
-# run: sets out (stdout), err (stderr), status; stdin from $stdin if set
-run() {
-    status=0
-    "$@" < "${stdin:-/dev/null}" > "$tmp/stdout" 2> "$tmp/stderr" || status=$?
-    out="$(cat "$tmp/stdout")"
-    err="$(cat "$tmp/stderr")"
-}
+. "$(dirname "${BASH_SOURCE[0]}")/../lib/cliFunctions"
 
 if [ ! -x "$app" ]; then
     echo "FAIL: $app not built" >&2

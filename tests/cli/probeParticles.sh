@@ -21,24 +21,7 @@ python=/usr/bin/python3
 tmp="$(mktemp -d)"
 trap 'rm -rf "$tmp"' EXIT
 
-nFail=0
-pass() { echo "PASS: $*"; }
-failed() { echo "FAIL: $*" >&2; nFail=$((nFail + 1)); }
-check() {  # check "description" command...
-    local what="$1"
-    shift
-    if "$@"; then pass "$what"; else failed "$what"; fi
-}
-contains() { grep -qF -- "$2" <<< "$1"; }
-# run: sets out (stdout), err (stderr), status
-run() {
-    status=0
-    "$@" > "$tmp/stdout" 2> "$tmp/stderr" || status=$?
-    out="$(cat "$tmp/stdout")"
-    err="$(cat "$tmp/stderr")"
-}
-# near VALUE EXPECTED TOLERANCE
-near() { awk -v v="$1" -v e="$2" -v t="$3" 'BEGIN { d = v - e; if (d < 0) d = -d; exit !(v == v + 0 && d <= t) }'; }
+. "$(dirname "${BASH_SOURCE[0]}")/../lib/cliFunctions"
 
 if [ ! -x "$app" ]; then
     echo "FAIL: $app not built" >&2

@@ -11,17 +11,7 @@ py=/usr/bin/python3
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 
-fail() { echo "FAIL: $*" >&2; exit 1; }
-# expect <status> <stderr pattern> <command...>: run, check exit status and stderr
-expect() {
-    local want=$1 pattern=$2; shift 2
-    local rc=0
-    "$@" >"$tmp/out" 2>"$tmp/err" || rc=$?
-    [ "$rc" -eq "$want" ] || { cat "$tmp/err" >&2; fail "'$*' exited $rc, expected $want"; }
-    if [ -n "$pattern" ] && ! grep -qE -- "$pattern" "$tmp/err"; then
-        cat "$tmp/err" >&2; fail "'$*': stderr does not match '$pattern'"
-    fi
-}
+. "$(dirname "${BASH_SOURCE[0]}")/../lib/cliFunctions"
 
 # --- -help and bad command lines
 "$bin/seedParticles" -help >"$tmp/help" || fail "-help exited $?"

@@ -1,6 +1,7 @@
 // MLS density re-initialisation (Colagrossi & Landrini 2003) reproduces a
 // linear density field exactly, also next to a free surface where the
 // kernel is truncated, and never mixes phases.
+#include "CellSort.H"
 #include "Kernels.H"
 #include "MlsReinit_ColagrossiLandrini2003.H"
 
@@ -28,9 +29,7 @@ SolverData latticeWithLinearDensity(double dx, int nx, int ny, bool twoPhase)
             d.p.push(x, y, rho * dx * dx, rho, ParticleKind::fluid, air ? 1 : 0);
         }
     d.cells.setDomain(-0.1, -0.1, nx * dx + 0.1, ny * dx + 0.1, 2 * d.schemes.h);
-    d.cells.build(d.p.x, d.p.y);
-    d.p.permute(d.cells.order(), d.sortBuf);
-    d.cells.build(d.p.x, d.p.y);
+    sortParticlesByCell(d);
     return d;
 }
 

@@ -17,7 +17,7 @@ void WallPenetrationGuard::init(const SolverData& d)
     halfLength_ = 0.5 * d.schemes.dx;
 }
 
-void WallPenetrationGuard::apply(SolverData& d, double dt)
+void WallPenetrationGuard::apply(SolverData& d)
 {
     if (!active()) return;
     auto& P = d.p;
@@ -50,7 +50,6 @@ void WallPenetrationGuard::apply(SolverData& d, double dt)
             }
         });
     }
-    (void)dt;
 }
 
 } // namespace sph

@@ -39,9 +39,9 @@ class WallPenetrationGuard
 
 public:
     void init(const SolverData& d);
-    //- Correct positions and velocities after the drift of a step of length
-    //  dt (the cell list is that of the step's start)
-    void apply(SolverData& d, double dt);
+    //- Correct positions and velocities after the drift of a step (the
+    //  cell list is that of the step's start; the search reaches 2h further)
+    void apply(SolverData& d);
     bool active() const { return minDistance_ > 0.0 && !segmentIds_.empty(); }
     //- Total number of corrections made so far
     std::size_t corrections() const { return corrections_; }

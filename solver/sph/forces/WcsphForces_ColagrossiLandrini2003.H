@@ -31,8 +31,8 @@
   - eta^2 = eta h^2 with eta = 0.01 (Monaghan's usual choice);
   - the switch k of eq. (9) is lagged by one step: k^n comes from the
     velocity gradient of level n-1, computed in the previous step's pair
-    loop. A separate gradient pass before the rates would cost 35 % of the
-    step (measured with callgrind on the Zhou case); in one step (CFL-limited
+    loop. A separate gradient pass before the rates cost 27 % of the
+    instructions of a step (callgrind, Zhou case at dx = 0.004); in one step (CFL-limited
     by the sound speed) the velocity field changes by a fraction |u| dt / h
     < 1 % of its variation over a kernel, and so does k.
 \*---------------------------------------------------------------------------*/

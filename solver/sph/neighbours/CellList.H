@@ -7,10 +7,10 @@
   cell is deterministic), so that the three cells of a row of the 3x3 stencil
   are one contiguous index range and neighbours are close in memory.
 
-  Usage per step:
+  Usage per step (CellSort.H does the first three):
       cells.build(x, y);            // order = permutation sorting by cell
-      particles.permute(cells.order());
-      cells.setSorted();            // cellStart now refers to sorted indices
+      ... gather every field by cells.order() ...
+      cells.markSorted();           // the ranges now refer to the sorted indices
       cells.forEachNeighbourRange(xi, yi, [&](std::size_t b, std::size_t e){ ... });
 \*---------------------------------------------------------------------------*/
 #pragma once

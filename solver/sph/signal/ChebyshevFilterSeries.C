@@ -12,12 +12,6 @@ namespace sph
 namespace
 {
 
-std::string num(double v)
-{
-    char buf[40];
-    std::snprintf(buf, sizeof buf, "%.6g", v);
-    return buf;
-}
 
 std::string at(const std::string& source, std::size_t line) { return source + ":" + std::to_string(line) + ": "; }
 
@@ -37,23 +31,23 @@ void ChebyshevFilterSettings::check() const
         if (order == 0) throw UsageError("-cutoff needs -order N (the filter order)");
         if (cutoff == 0) throw UsageError("-order needs -cutoff Hz (the edge of the ripple band)");
         if (order < 1 || order > 40) throw UsageError("-order " + std::to_string(order) + ": expected 1 to 40");
-        if (!(cutoff > 0) || !std::isfinite(cutoff)) throw UsageError("-cutoff " + num(cutoff) + ": expected > 0 Hz");
+        if (!(cutoff > 0) || !std::isfinite(cutoff)) throw UsageError("-cutoff " + shortNumber(cutoff) + ": expected > 0 Hz");
     }
     else
     {
         if (passband == 0) throw UsageError("-stopband needs -passband Hz (the passband edge)");
         if (stopband == 0) throw UsageError("-passband needs -stopband Hz (the stopband edge)");
         if (!(passband > 0) || !std::isfinite(passband))
-            throw UsageError("-passband " + num(passband) + ": expected > 0 Hz");
+            throw UsageError("-passband " + shortNumber(passband) + ": expected > 0 Hz");
         if (!(stopband > passband) || !std::isfinite(stopband))
-            throw UsageError("-stopband " + num(stopband) + ": expected above the passband edge " + num(passband)
+            throw UsageError("-stopband " + shortNumber(stopband) + ": expected above the passband edge " + shortNumber(passband)
                              + " Hz");
         if (!(attenuationDb > rippleDb) || !std::isfinite(attenuationDb))
-            throw UsageError("-attenuation " + num(attenuationDb) + ": expected above the ripple " + num(rippleDb)
+            throw UsageError("-attenuation " + shortNumber(attenuationDb) + ": expected above the ripple " + shortNumber(rippleDb)
                              + " dB");
     }
-    if (!(rippleDb > 0) || !std::isfinite(rippleDb)) throw UsageError("-ripple " + num(rippleDb) + ": expected > 0 dB");
-    if (!(dt >= 0) || !std::isfinite(dt)) throw UsageError("-dt " + num(dt) + ": expected > 0 s");
+    if (!(rippleDb > 0) || !std::isfinite(rippleDb)) throw UsageError("-ripple " + shortNumber(rippleDb) + ": expected > 0 dB");
+    if (!(dt >= 0) || !std::isfinite(dt)) throw UsageError("-dt " + shortNumber(dt) + ": expected > 0 s");
 }
 
 
@@ -76,16 +70,16 @@ SeriesBlock filterSeriesBlock(const SeriesBlock& in, const ChebyshevFilterSettin
     for (std::size_t i = 0; i < n; ++i)
     {
         const double t = in.time[i];
-        if (!std::isfinite(t)) throw FatalError(at(source, in.line(i)) + "time is " + num(t) + ", expected a number");
+        if (!std::isfinite(t)) throw FatalError(at(source, in.line(i)) + "time is " + shortNumber(t) + ", expected a number");
         if (i > 0 && !(t > in.time[i - 1]))
-            throw FatalError(at(source, in.line(i)) + "time " + num(t) + " is not after the previous time "
-                             + num(in.time[i - 1]) + " (line " + std::to_string(in.line(i - 1))
+            throw FatalError(at(source, in.line(i)) + "time " + shortNumber(t) + " is not after the previous time "
+                             + shortNumber(in.time[i - 1]) + " (line " + std::to_string(in.line(i - 1))
                              + "): the time column must increase strictly");
         for (std::size_t k = 0; k < in.values.size(); ++k)
         {
             const double v = in.values[k][i];
             if (std::isinf(v))
-                throw FatalError(at(source, in.line(i)) + "column '" + in.valueName(k) + "' is " + num(v)
+                throw FatalError(at(source, in.line(i)) + "column '" + in.valueName(k) + "' is " + shortNumber(v)
                                  + ", expected a finite number");
             if (std::isnan(v) && !settings.skipNaN)
                 throw FatalError(at(source, in.line(i)) + "column '" + in.valueName(k)
@@ -117,9 +111,9 @@ SeriesBlock filterSeriesBlock(const SeriesBlock& in, const ChebyshevFilterSettin
         gridNote = settings.dt > 0 ? "resampled by linear interpolation onto -dt"
                                    : "resampled by linear interpolation: irregular input, median interval";
         if (settings.dt > median * (1 + 1e-6))
-            log << "--> WARNING: " << where << ": -dt " << num(settings.dt) << " s is longer than the median sample "
-                << "interval " << num(median) << " s: linear interpolation onto it aliases content above "
-                << num(0.5 / settings.dt) << " Hz\n";
+            log << "--> WARNING: " << where << ": -dt " << shortNumber(settings.dt) << " s is longer than the median sample "
+                << "interval " << shortNumber(median) << " s: linear interpolation onto it aliases content above "
+                << shortNumber(0.5 / settings.dt) << " Hz\n";
         out.time.resize(grid.n);
         for (std::size_t k = 0; k < grid.n; ++k) out.time[k] = grid.time(k);
         out.lines.clear();
@@ -134,35 +128,35 @@ SeriesBlock filterSeriesBlock(const SeriesBlock& in, const ChebyshevFilterSettin
         }
         catch (const FatalError& e)
         {
-            throw FatalError(where + ": grid step " + num(grid.dt) + " s: " + e.what());
+            throw FatalError(where + ": grid step " + shortNumber(grid.dt) + " s: " + e.what());
         }
     }();
 
     std::string design = filter.describe();
     if (settings.order == 0)
     {
-        design += " (minimum order for passband " + num(settings.passband) + " Hz, stopband " + num(settings.stopband)
-                + " Hz, attenuation " + num(settings.attenuationDb) + " dB)";
-        log << where << ": designed order " << filter.order() << " (passband " << num(settings.passband)
-            << " Hz, stopband " << num(settings.stopband) << " Hz, ripple " << num(settings.rippleDb)
-            << " dB, attenuation " << num(settings.attenuationDb) << " dB at fs = " << num(fs) << " Hz; "
-            << num(-20 * std::log10(filter.magnitude(settings.stopband))) << " dB at the stopband edge per pass)\n";
+        design += " (minimum order for passband " + shortNumber(settings.passband) + " Hz, stopband " + shortNumber(settings.stopband)
+                + " Hz, attenuation " + shortNumber(settings.attenuationDb) + " dB)";
+        log << where << ": designed order " << filter.order() << " (passband " << shortNumber(settings.passband)
+            << " Hz, stopband " << shortNumber(settings.stopband) << " Hz, ripple " << shortNumber(settings.rippleDb)
+            << " dB, attenuation " << shortNumber(settings.attenuationDb) << " dB at fs = " << shortNumber(fs) << " Hz; "
+            << shortNumber(-20 * std::log10(filter.magnitude(settings.stopband))) << " dB at the stopband edge per pass)\n";
     }
     const std::string mode = settings.causal ? "causal (one forward pass)"
                                              : "zero-phase (forward-backward: magnitude |H|^2)";
-    const std::string comment = "chebyshevFilter: " + design + ", " + mode + ", grid step " + num(grid.dt) + " s ("
+    const std::string comment = "chebyshevFilter: " + design + ", " + mode + ", grid step " + shortNumber(grid.dt) + " s ("
                               + gridNote + "), " + std::to_string(grid.n) + " samples";
-    log << where << ": " << n << " samples, " << in.values.size() << " column(s); grid step " << num(grid.dt)
-        << " s (" << gridNote << "), " << grid.n << " samples on output, fs = " << num(fs) << " Hz; "
+    log << where << ": " << n << " samples, " << in.values.size() << " column(s); grid step " << shortNumber(grid.dt)
+        << " s (" << gridNote << "), " << grid.n << " samples on output, fs = " << shortNumber(fs) << " Hz; "
         << filter.describe() << ", " << mode << "\n";
 
     // 4. filter the columns
     auto run = [&](std::span<const double> x, const std::string& column) {
         if (x.size() < filter.minSamples())
             throw FatalError(where + ": column '" + column + "': " + std::to_string(x.size())
-                             + " samples on the grid (step " + num(grid.dt) + " s), the filter (" + filter.describe()
+                             + " samples on the grid (step " + shortNumber(grid.dt) + " s), the filter (" + filter.describe()
                              + ") needs at least " + std::to_string(filter.minSamples()) + " ("
-                             + num(filter.minSamples() * grid.dt) + " s: its effective length)");
+                             + shortNumber(filter.minSamples() * grid.dt) + " s: its effective length)");
         return settings.causal ? filter.filterCausal(x) : filter.filterZeroPhase(x);
     };
     for (std::size_t k = 0; k < in.values.size(); ++k)

@@ -12,13 +12,6 @@ namespace sph
 namespace
 {
 
-std::string num(double v)
-{
-    char buf[40];
-    std::snprintf(buf, sizeof buf, "%.6g", v);
-    return buf;
-}
-
 //- Pre-warped analog frequency of f, in units of 2/T: tan(pi f / fs)
 double prewarp(double fHz, double fs) { return std::tan(std::numbers::pi * fHz / fs); }
 
@@ -32,14 +25,14 @@ ChebyshevLowPass_Smith1997::ChebyshevLowPass_Smith1997(int order, double cutoffH
     if (order < 1 || order > 40)
         throw FatalError("Chebyshev filter: order " + std::to_string(order) + " out of range [1, 40]");
     if (!(rippleDb > 0) || !std::isfinite(rippleDb))
-        throw FatalError("Chebyshev filter: ripple " + num(rippleDb) + " dB must be > 0");
+        throw FatalError("Chebyshev filter: ripple " + shortNumber(rippleDb) + " dB must be > 0");
     if (!(sampleRateHz > 0) || !std::isfinite(sampleRateHz))
-        throw FatalError("Chebyshev filter: sampling rate " + num(sampleRateHz) + " Hz must be > 0");
+        throw FatalError("Chebyshev filter: sampling rate " + shortNumber(sampleRateHz) + " Hz must be > 0");
     if (!(cutoffHz > 0))
-        throw FatalError("Chebyshev filter: cutoff " + num(cutoffHz) + " Hz must be > 0");
+        throw FatalError("Chebyshev filter: cutoff " + shortNumber(cutoffHz) + " Hz must be > 0");
     if (cutoffHz >= 0.5 * sampleRateHz)
-        throw FatalError("Chebyshev filter: cutoff " + num(cutoffHz) + " Hz is at or above the Nyquist frequency "
-                         + num(0.5 * sampleRateHz) + " Hz (sampling rate " + num(sampleRateHz) + " Hz)");
+        throw FatalError("Chebyshev filter: cutoff " + shortNumber(cutoffHz) + " Hz is at or above the Nyquist frequency "
+                         + shortNumber(0.5 * sampleRateHz) + " Hz (sampling rate " + shortNumber(sampleRateHz) + " Hz)");
 
     eps_ = std::sqrt(std::pow(10.0, rippleDb / 10.0) - 1.0);
     const double v = std::asinh(1.0 / eps_) / order;
@@ -90,18 +83,18 @@ int ChebyshevLowPass_Smith1997::minimumOrder(double passbandHz, double stopbandH
     const double nyquist = 0.5 * sampleRateHz;
     if (!(passbandHz > 0) || !(stopbandHz > passbandHz))
         throw FatalError("Chebyshev filter: need 0 < passband edge < stopband edge, found passband "
-                         + num(passbandHz) + " Hz, stopband " + num(stopbandHz) + " Hz");
+                         + shortNumber(passbandHz) + " Hz, stopband " + shortNumber(stopbandHz) + " Hz");
     if (!(rippleDb > 0) || !(attenuationDb > rippleDb))
-        throw FatalError("Chebyshev filter: need 0 < ripple < attenuation, found ripple " + num(rippleDb)
-                         + " dB, attenuation " + num(attenuationDb) + " dB");
+        throw FatalError("Chebyshev filter: need 0 < ripple < attenuation, found ripple " + shortNumber(rippleDb)
+                         + " dB, attenuation " + shortNumber(attenuationDb) + " dB");
     if (passbandHz >= nyquist)
-        throw FatalError("Chebyshev filter: passband edge " + num(passbandHz)
-                         + " Hz is at or above the Nyquist frequency " + num(nyquist) + " Hz (sampling rate "
-                         + num(sampleRateHz) + " Hz)");
+        throw FatalError("Chebyshev filter: passband edge " + shortNumber(passbandHz)
+                         + " Hz is at or above the Nyquist frequency " + shortNumber(nyquist) + " Hz (sampling rate "
+                         + shortNumber(sampleRateHz) + " Hz)");
     if (stopbandHz >= nyquist)
-        throw FatalError("Chebyshev filter: stopband edge " + num(stopbandHz)
-                         + " Hz is at or above the Nyquist frequency " + num(nyquist) + " Hz (sampling rate "
-                         + num(sampleRateHz) + " Hz)");
+        throw FatalError("Chebyshev filter: stopband edge " + shortNumber(stopbandHz)
+                         + " Hz is at or above the Nyquist frequency " + shortNumber(nyquist) + " Hz (sampling rate "
+                         + shortNumber(sampleRateHz) + " Hz)");
     const double ratio = prewarp(stopbandHz, sampleRateHz) / prewarp(passbandHz, sampleRateHz);
     const double d = std::sqrt((std::pow(10.0, attenuationDb / 10.0) - 1.0) / (std::pow(10.0, rippleDb / 10.0) - 1.0));
     const double n = std::acosh(d) / std::acosh(ratio);
@@ -172,8 +165,8 @@ std::size_t ChebyshevLowPass_Smith1997::effectiveLength() const
 void ChebyshevLowPass_Smith1997::checkLength(std::size_t n) const
 {
     if (n < minSamples())
-        throw FatalError(describe() + " at " + num(fs_) + " Hz needs at least " + std::to_string(minSamples())
-                         + " samples (" + num(minSamples() / fs_)
+        throw FatalError(describe() + " at " + shortNumber(fs_) + " Hz needs at least " + std::to_string(minSamples())
+                         + " samples (" + shortNumber(minSamples() / fs_)
                          + " s: its effective length, the impulse-response decay to 1 %), found "
                          + std::to_string(n));
 }
@@ -246,8 +239,8 @@ std::vector<double> ChebyshevLowPass_Smith1997::filterZeroPhase(std::span<const 
 
 std::string ChebyshevLowPass_Smith1997::describe() const
 {
-    return "Type-I Chebyshev low-pass, order " + std::to_string(order_) + ", cutoff " + num(cutoff_) + " Hz, ripple "
-         + num(rippleDb_) + " dB";
+    return "Type-I Chebyshev low-pass, order " + std::to_string(order_) + ", cutoff " + shortNumber(cutoff_) + " Hz, ripple "
+         + shortNumber(rippleDb_) + " dB";
 }
 
 } // namespace sph

@@ -33,7 +33,10 @@ struct SolverData
     std::vector<double> c;              //!< sound speed at n
     std::vector<double> k;              //!< switch of eq. (9) being computed (-> p.k)
     std::vector<double> xu, xv;         //!< XSPH velocity correction
-    std::vector<double> sortBuf;
+    std::vector<double> sortBuf;        //!< re-sort scratch (CellSort.H), per field type
+    std::vector<std::int32_t> sortI32;
+    std::vector<std::uint8_t> sortU8;
+    std::vector<std::int64_t> sortI64;
     std::vector<std::int64_t> indexOfId; //!< particle id -> current index
 
     CellList cells;

@@ -1,5 +1,6 @@
 #include "SphSolver.H"
 
+#include "CellSort.H"
 #include "Kernels.H"
 #include "MlsReinit_ColagrossiLandrini2003.H"
 #include "WcsphForces_ColagrossiLandrini2003.H"
@@ -66,7 +67,7 @@ SphSolver::SphSolver(ParticleSet particles, StateInfo info, SphSchemes schemes,
     }
     d_.resizeScratch();
     setDomain();
-    updateIndexOfId();
+    updateParticleIndex(d_);
 
     boundary_ = makeBoundaryTreatment(schemes.boundary);
     boundary_->init(d_);
@@ -113,42 +114,6 @@ void SphSolver::setDomain()
     d_.cells.setDomain(x0, y0, x1, y1, d_.schemes.support());
 }
 
-void SphSolver::sortByCell()
-{
-    auto& P = d_.p;
-    d_.cells.build(P.x, P.y);
-    if (d_.cells.isIdentity()) return;
-    // parallel gather of every field into the cell order
-    const auto& order = d_.cells.order();
-    const std::size_t n = order.size();
-    P.forEachReal([&](const char*, std::vector<double>& a) {
-        d_.sortBuf.resize(n);
-        #pragma omp parallel for schedule(static)
-        for (std::size_t i = 0; i < n; ++i) d_.sortBuf[i] = a[order[i]];
-        a.swap(d_.sortBuf);
-    });
-    P.forEachInt([&](const char*, auto& a) {
-        using V = std::remove_reference_t<decltype(a)>;
-        V* scratch = nullptr;                  // one reused buffer per integer type
-        if constexpr (std::is_same_v<V, std::vector<std::int32_t>>) scratch = &sortI32_;
-        else if constexpr (std::is_same_v<V, std::vector<std::uint8_t>>) scratch = &sortU8_;
-        else scratch = &sortI64_;
-        V& tmp = *scratch;
-        tmp.resize(n);
-        #pragma omp parallel for schedule(static)
-        for (std::size_t i = 0; i < n; ++i) tmp[i] = a[order[i]];
-        a.swap(tmp);
-    });
-    d_.cells.markSorted();
-    updateIndexOfId();
-}
-
-void SphSolver::updateIndexOfId()
-{
-    const auto& P = d_.p;
-    for (std::size_t i = 0; i < P.size(); ++i) d_.indexOfId[static_cast<std::size_t>(P.id[i])] = static_cast<std::int64_t>(i);
-}
-
 double SphSolver::maxDeltaT(double maxCo) const
 {
     const auto& P = d_.p;
@@ -178,7 +143,7 @@ double SphSolver::maxDeltaT(double maxCo) const
 void SphSolver::preSolve()
 {
     auto& P = d_.p;
-    sortByCell();
+    sortParticlesByCell(d_);
 
     // predict level n (kick of the previous step's second half)
     const double hdt = 0.5 * d_.info.dt;
@@ -253,7 +218,7 @@ void SphSolver::integrate(double dt)
         P.y[i] += (P.v[i] + cv) * dt;
     }
     motion_.advance(d_, d_.info.time, dt);   // walls to t + dt
-    guard_.apply(d_, dt);
+    guard_.apply(d_);
 
     int failed = 0;
     #pragma omp parallel for schedule(static) reduction(max : failed)
@@ -305,7 +270,7 @@ void SphSolver::postSolve()
         withKernel(d_.schemes.kernel, d_.schemes.h, [&](const auto& K) {
             // cell lists refer to the positions of level n; the particles have
             // moved by at most ~0.3 h since, so rebuild for an exact support.
-            sortByCell();
+            sortParticlesByCell(d_);
             mlsReinitialise(d_, K, reinitBuf_);
         });
     }

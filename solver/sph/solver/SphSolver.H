@@ -45,15 +45,9 @@ class SphSolver
     WallPenetrationGuard guard_;
     PrescribedMotion motion_;
     std::vector<double> reinitBuf_;
-    std::vector<std::int32_t> sortI32_;
-    std::vector<std::uint8_t> sortU8_;
-    std::vector<std::int64_t> sortI64_;
     double densityMin_ = 0.5, densityMax_ = 2.0;   //!< sane range of rho/rho0
 
     void setDomain();
-    void updateIndexOfId();
-    //- Bin by cell and reorder the particles (parallel gather)
-    void sortByCell();
 
 public:
     SphSolver(ParticleSet particles, StateInfo info, SphSchemes schemes,
