@@ -11,6 +11,7 @@ srcDir="$(cd "${2:?usage: allrunScripts.sh <binDir> <sourceDir>}" && pwd -P)"
 tmp="$(mktemp -d)"
 trap 'rm -rf "$tmp"' EXIT
 
+# shellcheck source-path=SCRIPTDIR source=../lib/cliFunctions
 . "$(dirname "${BASH_SOURCE[0]}")/../lib/cliFunctions"
 
 # A fake case and fake applications (in a bin dir that has no sphDictionary)
@@ -237,7 +238,7 @@ for f in Allrun .ci/run etc/bootstrap etc/RunFunctions etc/CleanFunctions; do
     check "bash -n $f" bash -n "$srcDir/$f"
 done
 if command -v shellcheck > /dev/null 2>&1; then
-    check "shellcheck clean (warnings and errors)" shellcheck -S warning "$srcDir/Allrun" "$srcDir/.ci/run" "$srcDir/etc/bootstrap" \
+    check "shellcheck clean (warnings and errors)" shellcheck -x -S warning "$srcDir/Allrun" "$srcDir/.ci/run" "$srcDir/etc/bootstrap" \
         "$srcDir/etc/RunFunctions" "$srcDir/etc/CleanFunctions" "$srcDir/tests/cli/allrunScripts.sh"
 fi
 

@@ -31,6 +31,7 @@ python=/usr/bin/python3   # Debian's, with numpy (not the pyenv one first on PAT
 tmp="$(mktemp -d)"
 trap 'rm -rf "$tmp"' EXIT
 
+# shellcheck source-path=SCRIPTDIR source=../lib/cliFunctions
 . "$(dirname "${BASH_SOURCE[0]}")/../lib/cliFunctions"
 
 if [ ! -x "$app" ]; then

@@ -12,6 +12,7 @@ py=/usr/bin/python3
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 
+# shellcheck source-path=SCRIPTDIR source=../lib/cliFunctions
 . "$(dirname "${BASH_SOURCE[0]}")/../lib/cliFunctions"
 
 "$bin/makeBoundaryParticles" -help >"$tmp/help" || fail "-help exited $?"

@@ -21,6 +21,7 @@ python=/usr/bin/python3
 tmp="$(mktemp -d)"
 trap 'rm -rf "$tmp"' EXIT
 
+# shellcheck source-path=SCRIPTDIR source=../lib/cliFunctions
 . "$(dirname "${BASH_SOURCE[0]}")/../lib/cliFunctions"
 
 if [ ! -x "$app" ]; then

@@ -13,6 +13,7 @@ py=/usr/bin/python3          # Debian python with numpy, h5py, meshio (not pyenv
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 
+# shellcheck source-path=SCRIPTDIR source=../lib/cliFunctions
 . "$(dirname "${BASH_SOURCE[0]}")/../lib/cliFunctions"
 
 # --- -help and bad command lines
