@@ -332,10 +332,12 @@ TEST(Forces, WritesLoadAndStateOfTheBody)
     BodyState& b = d.bodies.back();
     b.name = "wedge"; b.free = true; b.X = {1, 2}; b.V = {0, -6}; b.A = {0, -9.81};
     b.forcePressure = {3, 4}; b.forceViscous = {0.5, 0.25}; b.momentPressure = 7; b.momentViscous = 1;
-    b.haveLoad = true;
     EXPECT_NE(errorOf("f { type forces; body hull; }", d, tmp.path).find("bodies: wedge"), std::string::npos);
-    d.info.time = 0.5;
+    d.info.time = 0.25;
     auto l = build("f { type forces; body wedge; }", d, tmp.path);
+    l.execute(d, true);           // the start: no load evaluated yet, only the state
+    b.haveLoad = true;
+    d.info.time = 0.5;
     l.execute(d, true);
     l.write();
     const auto f = readPostProcessingFile(tmp.path / "postProcessing" / "f" / "0" / "forces.dat");
@@ -345,5 +347,7 @@ TEST(Forces, WritesLoadAndStateOfTheBody)
     EXPECT_EQ(m.rows[0], (std::vector<double>{0.5, 0, 0, 8, 0, 0, 7, 0, 0, 1}));
     const auto s = readPostProcessingFile(tmp.path / "postProcessing" / "f" / "0" / "bodyState.dat");
     EXPECT_EQ(s.columnNames[1], "x");
-    EXPECT_EQ(s.rows[0], (std::vector<double>{0.5, 1, 2, 0, 0, -6, 0, 0, -9.81, 0}));
+    ASSERT_EQ(s.rows.size(), 2u);
+    EXPECT_EQ(s.rows[0][0], 0.25);
+    EXPECT_EQ(s.rows[1], (std::vector<double>{0.5, 1, 2, 0, 0, -6, 0, 0, -9.81, 0}));
 }

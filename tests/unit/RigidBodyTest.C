@@ -242,6 +242,40 @@ TEST(RigidBody, BadDictionariesNameTheKey)
           "patches (tank); } } }", "patches");
     fails("bodies { a { patches (wedge); centreOfMass (0 0); dofs (); } b { patches (wedge); centreOfMass (0 0); "
           "dofs (); } }", "already belongs");
+    // more bodies than the pair loop holds: refused where they are read
+    {
+        std::vector<std::string> groups;
+        std::string bodies;
+        for (std::size_t j = 0; j < maxRigidBodies; ++j)
+        {
+            const std::string k = std::to_string(j);
+            groups.push_back("p" + k);
+            bodies += " b";
+            bodies += k;
+            bodies += " { patches (p";
+            bodies += k;
+            bodies += "); centreOfMass (0 0); dofs (); }";
+        }
+        const auto read = [&groups](const std::string& list) {
+            std::string text = "bodies {";
+            text += list;
+            text += " }";
+            return RigidBodies::fromDictionary(Dictionary::parse(text, "motionProperties"), groups);
+        };
+        EXPECT_EQ(read(bodies).size(), maxRigidBodies);
+        groups.push_back("extra");
+        bodies += " b8 { patches (extra); centreOfMass (0 0); dofs (); }";
+        try
+        {
+            read(bodies);
+            ADD_FAILURE() << "no error for " << maxRigidBodies + 1 << " bodies";
+        }
+        catch (const FatalError& e)
+        {
+            EXPECT_NE(std::string(e.what()).find("more than 8 rigid bodies"), std::string::npos) << e.what();
+            EXPECT_NE(std::string(e.what()).find("b8"), std::string::npos) << e.what();
+        }
+    }
     // a tank motion that lists a body's patch explicitly
     try
     {

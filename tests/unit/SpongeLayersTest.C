@@ -1,6 +1,6 @@
 // SpongeLayers (sponge zones of system/sphSchemes): the damping rate's
 // profile (0 outside and on the inner edge, `strength` on the outer edge,
-// monotone and C1 in between), apply() multiplying fluid velocities by
+// monotone and C1 in between), factor() giving the solver's velocity factor
 // exp(-beta dt), and the errors a user meets (file, line and key named).
 #include "Error.H"
 #include "SpongeLayers.H"
@@ -107,43 +107,24 @@ TEST(SpongeLayers, DiagonalTowardsAndOverlappingZonesAdd)
     EXPECT_NEAR(s.rate(0.75, 0.5), 4.0 * SpongeLayers::profile(0.625) + 2.0 * 0.5, 1e-12);
 }
 
-TEST(SpongeLayers, ApplyMultipliesFluidVelocitiesByExpMinusBetaDt)
+TEST(SpongeLayers, FactorIsExpMinusBetaDt)
 {
+    // the solver's kick loop multiplies a fluid particle's velocity by factor(x, y, dtAvg)
+    // (SphSolver.C; walls are skipped there); tests/regression/spongeWave.sh runs it
     const SpongeLayers s = parse("sponge { right { box ((5 0) (7 1)); towards (1 0); strength 6; } }");
-    ParticleSet P;
-    P.resize(5);
-    const double xs[] = {4.0, 5.5, 6.0, 7.0, 6.5};
-    for (std::size_t i = 0; i < 5; ++i)
-    {
-        P.x[i] = xs[i];
-        P.y[i] = 0.5;
-        P.u[i] = 1.0 + i;
-        P.v[i] = -0.5;
-        P.id[i] = static_cast<std::int64_t>(i);
-    }
-    P.kind[4] = static_cast<std::uint8_t>(ParticleKind::wall);   // walls keep their velocity
     const double dt = 1e-3;
-    s.apply(P, dt);
-    for (std::size_t i = 0; i < 4; ++i)
-    {
-        const double f = std::exp(-s.rate(P.x[i], P.y[i]) * dt);
-        EXPECT_DOUBLE_EQ(P.u[i], (1.0 + i) * f) << i;
-        EXPECT_DOUBLE_EQ(P.v[i], -0.5 * f) << i;
-    }
-    EXPECT_DOUBLE_EQ(s.factor(6.0, 0.5, dt), std::exp(-3.0 * dt));
-    EXPECT_DOUBLE_EQ(s.factor(4.0, 0.5, dt), 1.0);
-    EXPECT_DOUBLE_EQ(P.u[0], 1.0);                      // outside: untouched
-    EXPECT_DOUBLE_EQ(P.u[3], 4.0 * std::exp(-6e-3));    // outer edge: the full strength
-    EXPECT_DOUBLE_EQ(P.u[4], 5.0);
-    EXPECT_DOUBLE_EQ(P.v[4], -0.5);
-    // any beta dt: the factor stays in (0, 1], the velocity never changes sign
-    s.apply(P, 100.0);
-    EXPECT_GE(P.u[3], 0.0);
-    EXPECT_LT(P.u[3], 1e-100);
-    // inactive: nothing changes
-    const double u1 = P.u[1];
-    SpongeLayers().apply(P, 1.0);
-    EXPECT_DOUBLE_EQ(P.u[1], u1);
+    for (const double x : {4.0, 5.5, 6.0, 7.0})
+        EXPECT_DOUBLE_EQ(s.factor(x, 0.5, dt), std::exp(-s.rate(x, 0.5) * dt)) << x;
+    EXPECT_DOUBLE_EQ(s.factor(6.0, 0.5, dt), std::exp(-3.0 * dt));   // half way: s^2 (3 - 2 s) = 1/2
+    EXPECT_DOUBLE_EQ(s.factor(4.0, 0.5, dt), 1.0);                   // outside: untouched
+    EXPECT_DOUBLE_EQ(s.factor(6.0, 1.5, dt), 1.0);
+    EXPECT_DOUBLE_EQ(s.factor(7.0, 0.5, dt), std::exp(-6e-3));      // outer edge: the full strength
+    // any beta dt: the factor stays in [0, 1], a velocity never changes sign
+    EXPECT_GE(s.factor(7.0, 0.5, 100.0), 0.0);
+    EXPECT_LT(s.factor(7.0, 0.5, 100.0), 1e-100);
+    // inactive: 1 everywhere
+    EXPECT_FALSE(SpongeLayers().active());
+    EXPECT_DOUBLE_EQ(SpongeLayers().factor(6.0, 0.5, 1.0), 1.0);
 }
 
 TEST(SpongeLayers, ErrorsNameFileLineAndKey)

@@ -87,18 +87,4 @@ SpongeLayers SpongeLayers::fromDictionary(const Dictionary& d)
     return s;
 }
 
-void SpongeLayers::apply(ParticleSet& P, double dt) const
-{
-    if (!active()) return;
-    const std::size_t n = P.size();
-    #pragma omp parallel for schedule(static)
-    for (std::size_t i = 0; i < n; ++i)
-    {
-        if (P.kind[i] != 0) continue;
-        const double f = factor(P.x[i], P.y[i], dt);
-        P.u[i] *= f;
-        P.v[i] *= f;
-    }
-}
-
 } // namespace sph

@@ -71,13 +71,12 @@
   packet's tail (0.010) that the measurement window also holds.
 
   Cost: nothing without a sponge dictionary (active() is false: the solver
-  skips it, apply() returns at once); otherwise one box test per fluid
+  skips it); otherwise one box test per fluid
   particle and zone per step, and an exp for those inside.
 \*---------------------------------------------------------------------------*/
 #pragma once
 
 #include "Dictionary.H"
-#include "ParticleSet.H"
 
 #include <cmath>
 #include <string>
@@ -136,19 +135,14 @@ public:
         return beta;
     }
 
-    //- The velocity factor exp(-rate dt) at (x, y): 1 outside every zone (for
-    //  a solver loop that damps in place, particle by particle)
+    //- The velocity factor exp(-rate dt) at (x, y): 1 outside every zone. The
+    //  solver's kick loop multiplies each fluid particle's velocity by it,
+    //  with the kick's dtAvg, between the kick and the drift (SphSolver.C)
     double factor(double x, double y, double dt) const
     {
         const double beta = rate(x, y);
         return beta > 0.0 ? std::exp(-beta * dt) : 1.0;
     }
-
-    //- Multiply the velocity of every fluid particle by exp(-rate dt), the
-    //  rate at its position (call between the kick and the drift, with the
-    //  kick's dt). Nothing when inactive. Per particle: the same result at
-    //  any thread count.
-    void apply(ParticleSet& P, double dt) const;
 
 private:
     std::vector<Zone> zones_;

@@ -113,9 +113,9 @@ void computeRates(SolverData& d, const Kernel& K)
     // particles, pressure and viscous parts and their moments about the body's
     // centre of mass (WithBodies: a case without bodies compiles none of it;
     // as a run-time branch it cost 6.5 % instructions: callgrind, Zhou dx 0.02)
-    constexpr std::size_t kMaxBodies = 8;
+    constexpr std::size_t kMaxBodies = maxRigidBodies;   // RigidBodies::fromDictionary checks it
     const std::size_t nb = d.bodies.size();
-    if (nb > kMaxBodies) throw std::runtime_error("more than 8 rigid bodies are not supported");
+    if (nb > kMaxBodies) throw std::logic_error("computeRates: more rigid bodies than maxRigidBodies");
     const int* bodyOfGroup = d.bodyOfGroup.data();
     const std::int32_t* group = P.group.data();
     double* bodyShare = d.bodyShare.data();

@@ -38,12 +38,16 @@ void Forces::sample(const SolverData& d)
     for (const auto& b : d.bodies)
     {
         if (b.name != body_) continue;
-        const bool now = b.haveLoad;
-        const double px = now ? b.forcePressure[0] : nan, py = now ? b.forcePressure[1] : nan;
-        const double vx = now ? b.forceViscous[0] : nan, vy = now ? b.forceViscous[1] : nan;
-        forces_->writeRow(d.info.time, {px + vx, py + vy, 0.0, px, py, 0.0, vx, vy, 0.0});
-        const double mp = now ? b.momentPressure : nan, mv = now ? b.momentViscous : nan;
-        moment_->writeRow(d.info.time, {0.0, 0.0, mp + mv, 0.0, 0.0, mp, 0.0, 0.0, mv});
+        // the load is known once the first step has evaluated the forces: before
+        // that (the start time) forces.dat and moment.dat get no row
+        if (b.haveLoad)
+        {
+            const double px = b.forcePressure[0], py = b.forcePressure[1];
+            const double vx = b.forceViscous[0], vy = b.forceViscous[1];
+            forces_->writeRow(d.info.time, {px + vx, py + vy, 0.0, px, py, 0.0, vx, vy, 0.0});
+            const double mp = b.momentPressure, mv = b.momentViscous;
+            moment_->writeRow(d.info.time, {0.0, 0.0, mp + mv, 0.0, 0.0, mp, 0.0, 0.0, mv});
+        }
         state_->writeRow(d.info.time, {b.X[0], b.X[1], b.theta, b.V[0], b.V[1], b.omega, b.A[0], b.A[1], b.alpha});
         return;
     }

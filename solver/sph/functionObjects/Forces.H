@@ -25,7 +25,9 @@
     V^{n+1/2} of the step just taken; prescribed ones: at the sample time),
     ax ay alpha (the acceleration of that step: F/M + g on free directions).
   The load is that of the last step's start level (as walls.dat of the
-  energy function object). probeParticles (saved times, no step) writes
+  energy function object); at the start time no step has evaluated it, so
+  forces.dat and moment.dat begin with the first step (bodyState.dat with
+  the start). probeParticles (saved times, no step) writes
   nan for the load and, from a state file, the free bodies' saved state;
   a prescribed body is only sampled during a run.
 \*---------------------------------------------------------------------------*/

@@ -25,6 +25,10 @@ RigidBodies RigidBodies::fromDictionary(const Dictionary& dict, const std::vecto
     {
         if (!bodies->isDict(name))
             bodies->fatal(name, "expected a body sub-dictionary { patches (...); centreOfMass (x y); dofs (y); ... }");
+        if (rb.bodies_.size() == maxRigidBodies)
+            bodies->fatal(name, "more than " + std::to_string(maxRigidBodies)
+                                    + " rigid bodies; join bodies that move together into one (a body may "
+                                      "have several patches)");
         const Dictionary& d = bodies->subDict(name);
         Body b;
         b.name = name;

@@ -47,6 +47,13 @@
   at every time); its load is computed the same way (the force on a wedge
   entering at constant speed).
 
+  Cost: advance() finds a body's particles by a scan of the particle arrays
+  (a kind and group test per particle, per body and step); the cell sort
+  reorders the arrays, so an index list would have to be rebuilt after
+  every sort. Measured (callgrind, zhao1996 -test, one body): the scans are
+  below 1 % of a step, the load sum collectLoads 1.0 %; with many bodies a
+  list rebuilt after the sort would pay.
+
   Restart: centre, angle and the half-step velocities are kept in the state
   file (StateInfo::bodies); a body missing from it starts from the
   dictionary (a state file of makeBoundaryParticles).

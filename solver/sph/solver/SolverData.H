@@ -20,6 +20,11 @@
 namespace sph
 {
 
+//- The most rigid bodies of a case: the pair loop keeps each fluid particle's
+//  share of the bodies' loads in a fixed array (RigidBodies::fromDictionary
+//  refuses more)
+constexpr std::size_t maxRigidBodies = 8;
+
 //- A rigid body's kinematics and the fluid's load on it (RigidBodies.H)
 struct BodyState
 {
