@@ -14,6 +14,8 @@
       maxDeltaT       1;              // optional upper bound [s]
       writeControl    adjustableRunTime;   // timeStep | runTime | adjustableRunTime
       writeInterval   0.05;
+      writeTimes      (0.235 0.267);  // optional: extra write times [s]
+                                      // (runTime / adjustableRunTime)
       purgeWrite      0;              // keep only the newest N written times (0: all)
       writeVTK        yes;            // VTK/fluid.vtu.series and VTK/walls.vtu.series
       writeFormat     binary;         // state files are HDF5 (binary) always
@@ -24,6 +26,7 @@
 
 #include <filesystem>
 #include <string>
+#include <vector>
 
 namespace sph
 {
@@ -42,10 +45,21 @@ struct ControlDict
     double maxDeltaT = 1e300;
     WriteControl writeControl = WriteControl::adjustableRunTime;
     double writeInterval = 0.1;
+    std::vector<double> writeTimes;     //!< extra write times, ascending
     int purgeWrite = 0;
     bool writeVTK = true;
 
     static ControlDict read(const std::filesystem::path& caseDir);
+    //- The initial time of a case for the pre-processing utilities (seedParticles,
+    //  makeBoundaryParticles write <startTime>/particles.h5, as OpenFOAM's setFields
+    //  writes the startTime directory): startTime of system/controlDict, 0 without
+    //  the file or the key; only that key is read (the utilities need no endTime)
+    static double readStartTime(const std::filesystem::path& caseDir);
+
+    //- The first write time after t: the next startTime + k writeInterval
+    //  (also after a restart from a time off that grid) or the next of
+    //  writeTimes, whichever comes first (runTime / adjustableRunTime)
+    double nextWriteTime(double t) const;
     static ControlDict fromDictionary(const Dictionary& d);
 };
 

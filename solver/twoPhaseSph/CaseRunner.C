@@ -164,12 +164,8 @@ int runCase(const ArgList& args)
     std::int64_t lastWriteStep = step0;
 
     // write times are startTime + k writeInterval (OpenFOAM), also after a
-    // restart from a time off that grid
-    auto nextWriteTime = [&](double t) {
-        const double k = std::floor((t - ctrl.startTime) / ctrl.writeInterval + 1e-9) + 1.0;
-        return ctrl.startTime + k * ctrl.writeInterval;
-    };
-    double tWrite = nextWriteTime(t0);
+    // restart from a time off that grid, and the extra writeTimes
+    double tWrite = ctrl.nextWriteTime(t0);
     const double eps = 1e-9 * std::max(1.0, ctrl.endTime);
 
     Info << "Starting time loop\n";
@@ -202,7 +198,7 @@ int runCase(const ArgList& args)
         else if (solver.time() >= tWrite - eps)
         {
             doWrite = true;
-            tWrite = nextWriteTime(solver.time());
+            tWrite = ctrl.nextWriteTime(solver.time());
         }
         const bool last = solver.time() >= ctrl.endTime - eps;
         if (doWrite || last)

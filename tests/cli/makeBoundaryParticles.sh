@@ -141,6 +141,22 @@ import h5py; f = h5py.File('$c/0/particles.h5', 'r'); k = f['particles/kind'][:]
 assert (k == 0).sum() == 1500 and (k == 1).sum() == 636, ((k == 0).sum(), (k == 1).sum())
 "
 
+# a case that starts at a later time (system/controlDict startTime, OpenFOAM's setFields
+# habit): both utilities write <startTime>/particles.h5 at that time, and keep each other's
+# particles there; only startTime is read (no endTime needed)
+printf 'startTime 0.25;\n' >"$c/system/controlDict"
+expect 0 "0.25/particles.h5" "$bin/seedParticles" -case "$c"
+expect 0 "Keeping 1530 fluid" "$bin/makeBoundaryParticles" -case "$c" -removeOverlap
+[ -f "$c/0.25/particles.h5" ] || fail "no 0.25/particles.h5 for startTime 0.25"
+"$py" -c "
+import h5py; f = h5py.File('$c/0.25/particles.h5', 'r'); k = f['particles/kind'][:]
+assert abs(f.attrs['time'] - 0.25) < 1e-15, f.attrs['time']
+assert (k == 0).sum() == 1500 and (k == 1).sum() == 636, ((k == 0).sum(), (k == 1).sum())
+"
+printf 'startTime -1;\n' >"$c/system/controlDict"
+expect 1 "controlDict.*startTime" "$bin/seedParticles" -case "$c"
+rm -rf "$c/system/controlDict" "$c/0.25"
+
 # fluidSide inside needs a closed curve
 cat >"$c/constant/geometry/open.geo" <<'GEO'
 Point(1) = {0, 0, 0}; Point(2) = {1, 0, 0};

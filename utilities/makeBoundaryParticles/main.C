@@ -12,7 +12,8 @@ Description
     on the curve and the unit normal into the fluid; it starts with the
     density rho0 of its phase, p = chi (background pressure), m = rho0 dx^2.
 
-    The particles are written to 0/particles.h5. If that file exists, its
+    The particles are written to <startTime>/particles.h5 (startTime of
+    system/controlDict, default 0). If that file exists, its
     fluid particles (from seedParticles) are kept and its wall and body
     particles replaced; ids are renumbered 0..N-1, fluid first. Fluid
     particles closer than dx/2 to a wall particle are reported (and removed
@@ -55,10 +56,10 @@ Files read
     system/sphSchemes       particleSpacing, hByDx
     constant/phaseProperties  phases (rho0), backgroundPressure
     <geometry>              .geo, .msh, or any file meshio reads
-    0/particles.h5          if present: its fluid particles
+    <startTime>/particles.h5  if present: its fluid particles
 
 Files written
-    0/particles.h5          wall and body particles (+ the kept fluid)
+    <startTime>/particles.h5  wall and body particles (+ the kept fluid)
 
 Examples
     makeBoundaryParticles
@@ -67,6 +68,7 @@ Examples
 \*---------------------------------------------------------------------------*/
 
 #include "ArgList.H"
+#include "ControlDict.H"
 #include "BoundaryParticles.H"
 #include "Dictionary.H"
 #include "Error.H"
@@ -75,6 +77,7 @@ Examples
 #include "PhaseProperties.H"
 #include "SphSchemes.H"
 #include "StateFile.H"
+#include "TimeDirs.H"
 #include "makeBoundaryParticlesUsage.H"
 
 #include <cmath>
@@ -113,7 +116,8 @@ int main(int argc, char** argv)
                         + " boundary particles are closer than dx/2 to a particle of another patch");
 
             // keep the fluid of an existing state file
-            const auto stateFile = caseDir / "0" / "particles.h5";
+            const double startTime = ControlDict::readStartTime(caseDir);
+            const auto stateFile = caseDir / timeName(startTime) / "particles.h5";
             ParticleSet fluid;
             if (std::filesystem::exists(stateFile))
             {
@@ -155,7 +159,7 @@ int main(int argc, char** argv)
                 }
             }
             StateInfo info;
-            info.time = 0.0;
+            info.time = startTime;
             info.step = 0;
             info.dt = 0.0;
             info.dx = dx;

@@ -15,7 +15,8 @@ Description
     curved surface has p = chi along it; every particle has the mass
     rho dx^2 and zero velocity.
 
-    The particles are written to 0/particles.h5. If that file exists, its
+    The particles are written to <startTime>/particles.h5 (startTime of
+    system/controlDict, default 0). If that file exists, its
     wall and body particles (from makeBoundaryParticles) are kept and its
     fluid particles replaced; ids are renumbered 0..N-1, fluid first. A
     summary (particles, mass and area per region) goes to stderr.
@@ -52,10 +53,10 @@ Files read
     <geometry>              .geo, .msh, or any file meshio reads (.vtk,
                             .vtu, .obj, .stl, ...; converted with
                             /usr/bin/python3 + meshio)
-    0/particles.h5          if present: its wall and body particles
+    <startTime>/particles.h5  if present: its wall and body particles
 
 Files written
-    0/particles.h5          fluid particles (+ the kept walls and bodies)
+    <startTime>/particles.h5  fluid particles (+ the kept walls and bodies)
 
 Examples
     seedParticles
@@ -64,6 +65,7 @@ Examples
 \*---------------------------------------------------------------------------*/
 
 #include "ArgList.H"
+#include "ControlDict.H"
 #include "Dictionary.H"
 #include "Error.H"
 #include "FluidSeeding.H"
@@ -72,6 +74,7 @@ Examples
 #include "PhaseProperties.H"
 #include "SphSchemes.H"
 #include "StateFile.H"
+#include "TimeDirs.H"
 #include "seedParticlesUsage.H"
 
 #include <cmath>
@@ -107,7 +110,8 @@ int main(int argc, char** argv)
             const FluidSeedResult seeded = seedFluid(seedDict, caseDir, phases, g, dx, args.found("verbose"));
 
             // keep the walls and bodies of an existing state file
-            const auto stateFile = caseDir / "0" / "particles.h5";
+            const double startTime = ControlDict::readStartTime(caseDir);
+            const auto stateFile = caseDir / timeName(startTime) / "particles.h5";
             ParticleSet walls;
             StateInfo info;
             if (std::filesystem::exists(stateFile))
@@ -129,7 +133,7 @@ int main(int argc, char** argv)
                     }
                 }
             }
-            info.time = 0.0;
+            info.time = startTime;
             info.step = 0;
             info.dt = 0.0;
             info.dx = dx;
