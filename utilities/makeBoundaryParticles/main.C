@@ -68,7 +68,6 @@ Examples
 \*---------------------------------------------------------------------------*/
 
 #include "ArgList.H"
-#include "ControlDict.H"
 #include "BoundaryParticles.H"
 #include "Dictionary.H"
 #include "Error.H"
@@ -77,11 +76,9 @@ Examples
 #include "PhaseProperties.H"
 #include "SphSchemes.H"
 #include "StateFile.H"
-#include "TimeDirs.H"
 #include "makeBoundaryParticlesUsage.H"
 
 #include <cmath>
-#include <sstream>
 
 int main(int argc, char** argv)
 {
@@ -96,13 +93,7 @@ int main(int argc, char** argv)
             const auto& caseDir = args.caseDir();
 
             const SphSchemes schemes = SphSchemes::read(caseDir);
-            double dx = schemes.dx;
-            if (args.found("dx"))
-            {
-                dx = args.getOrDefault<double>("dx", 0.0);
-                if (!(dx > 0.0) || !std::isfinite(dx))
-                    throw UsageError("-dx " + args.get("dx") + ": the particle spacing must be a positive number");
-            }
+            const double dx = particleSpacing(args, schemes);
             const double h = schemes.hByDx * dx;
             const PhaseProperties phases = PhaseProperties::read(caseDir);
 
@@ -116,55 +107,30 @@ int main(int argc, char** argv)
                         + " boundary particles are closer than dx/2 to a particle of another patch");
 
             // keep the fluid of an existing state file
-            const double startTime = ControlDict::readStartTime(caseDir);
-            const auto stateFile = caseDir / timeName(startTime) / "particles.h5";
-            ParticleSet fluid;
-            if (std::filesystem::exists(stateFile))
+            const auto stateFile = initialStateFile(caseDir);
+            ParticleSet fluid = keepParticles(stateFile, true, dx).particles;
+            const auto close = closerThan(fluid, boundary.walls, 0.5 * dx);
+            if (!close.empty())
             {
-                ParticleSet old;
-                StateInfo oldInfo;
-                readState(stateFile, old, oldInfo);
-                fluid = selectFluid(old, true);
-                if (fluid.size() > 0)
+                if (args.found("removeOverlap"))
                 {
-                    Info << "Keeping " << fluid.size() << " fluid particles of " << stateFile.string() << '\n';
-                    if (std::abs(oldInfo.dx - dx) > 1e-9 * dx)
-                    {
-                        std::ostringstream os;
-                        os << stateFile.string() << ": its fluid particles were seeded with dx = " << oldInfo.dx
-                           << ", the walls now have dx = " << dx << "; rerun seedParticles";
-                        warning(os.str());
-                    }
-                    const auto close = closerThan(fluid, boundary.walls, 0.5 * dx);
-                    if (!close.empty())
-                    {
-                        if (args.found("removeOverlap"))
-                        {
-                            std::vector<bool> drop(fluid.size(), false);
-                            for (const auto i : close) drop[i] = true;
-                            std::vector<std::size_t> keep;
-                            for (std::size_t i = 0; i < fluid.size(); ++i)
-                                if (!drop[i]) keep.push_back(i);
-                            fluid = subset(fluid, keep);
-                            Info << "Removed " << close.size()
-                                 << " fluid particles closer than dx/2 to a wall particle (-removeOverlap)\n";
-                        }
-                        else
-                        {
-                            warning(std::to_string(close.size())
-                                    + " fluid particles are closer than dx/2 to a wall particle; "
-                                      "fix the geometry or rerun with -removeOverlap to delete them");
-                        }
-                    }
+                    std::vector<bool> drop(fluid.size(), false);
+                    for (const auto i : close) drop[i] = true;
+                    std::vector<std::size_t> keep;
+                    for (std::size_t i = 0; i < fluid.size(); ++i)
+                        if (!drop[i]) keep.push_back(i);
+                    fluid = subset(fluid, keep);
+                    Info << "Removed " << close.size()
+                         << " fluid particles closer than dx/2 to a wall particle (-removeOverlap)\n";
+                }
+                else
+                {
+                    warning(std::to_string(close.size())
+                            + " fluid particles are closer than dx/2 to a wall particle; "
+                              "fix the geometry or rerun with -removeOverlap to delete them");
                 }
             }
-            StateInfo info;
-            info.time = startTime;
-            info.step = 0;
-            info.dt = 0.0;
-            info.dx = dx;
-            info.h = h;
-            info.phaseNames = phases.names();
+            StateInfo info = initialStateInfo(caseDir, dx, h, phases.names());
             info.groupNames = boundary.groupNames;
 
             const ParticleSet all = assemble(fluid, boundary.walls);

@@ -65,7 +65,6 @@ Examples
 \*---------------------------------------------------------------------------*/
 
 #include "ArgList.H"
-#include "ControlDict.H"
 #include "Dictionary.H"
 #include "Error.H"
 #include "FluidSeeding.H"
@@ -74,11 +73,9 @@ Examples
 #include "PhaseProperties.H"
 #include "SphSchemes.H"
 #include "StateFile.H"
-#include "TimeDirs.H"
 #include "seedParticlesUsage.H"
 
 #include <cmath>
-#include <sstream>
 
 int main(int argc, char** argv)
 {
@@ -92,13 +89,7 @@ int main(int argc, char** argv)
             const auto& caseDir = args.caseDir();
 
             const SphSchemes schemes = SphSchemes::read(caseDir);
-            double dx = schemes.dx;
-            if (args.found("dx"))
-            {
-                dx = args.getOrDefault<double>("dx", 0.0);
-                if (!(dx > 0.0) || !std::isfinite(dx))
-                    throw UsageError("-dx " + args.get("dx") + ": the particle spacing must be a positive number");
-            }
+            const double dx = particleSpacing(args, schemes);
             const double h = schemes.hByDx * dx;
             const PhaseProperties phases = PhaseProperties::read(caseDir);
             const Vector2 g = readGravity(caseDir);
@@ -110,35 +101,11 @@ int main(int argc, char** argv)
             const FluidSeedResult seeded = seedFluid(seedDict, caseDir, phases, g, dx, args.found("verbose"));
 
             // keep the walls and bodies of an existing state file
-            const double startTime = ControlDict::readStartTime(caseDir);
-            const auto stateFile = caseDir / timeName(startTime) / "particles.h5";
-            ParticleSet walls;
-            StateInfo info;
-            if (std::filesystem::exists(stateFile))
-            {
-                ParticleSet old;
-                StateInfo oldInfo;
-                readState(stateFile, old, oldInfo);
-                walls = selectFluid(old, false);
-                if (walls.size() > 0)
-                {
-                    info.groupNames = oldInfo.groupNames;
-                    Info << "Keeping " << walls.size() << " wall/body particles of " << stateFile.string() << '\n';
-                    if (std::abs(oldInfo.dx - dx) > 1e-9 * dx)
-                    {
-                        std::ostringstream os;
-                        os << stateFile.string() << ": its wall particles were made with dx = " << oldInfo.dx
-                           << ", the fluid now has dx = " << dx << "; rerun makeBoundaryParticles";
-                        warning(os.str());
-                    }
-                }
-            }
-            info.time = startTime;
-            info.step = 0;
-            info.dt = 0.0;
-            info.dx = dx;
-            info.h = h;
-            info.phaseNames = phases.names();
+            const auto stateFile = initialStateFile(caseDir);
+            const KeptParticles kept = keepParticles(stateFile, false, dx);
+            const ParticleSet& walls = kept.particles;
+            StateInfo info = initialStateInfo(caseDir, dx, h, phases.names());
+            if (walls.size() > 0) info.groupNames = kept.info.groupNames;
 
             const ParticleSet all = assemble(seeded.fluid, walls);
             std::filesystem::create_directories(stateFile.parent_path());

@@ -1,12 +1,69 @@
 #include "ParticleSubsets.H"
 
+#include "ControlDict.H"
+#include "Error.H"
+#include "Log.H"
+#include "TimeDirs.H"
+
 #include <cmath>
+#include <sstream>
 #include <cstring>
 #include <map>
 #include <type_traits>
 
 namespace sph
 {
+
+double particleSpacing(const ArgList& args, const SphSchemes& schemes)
+{
+    if (!args.found("dx")) return schemes.dx;
+    const double dx = args.getOrDefault<double>("dx", 0.0);
+    if (!(dx > 0.0) || !std::isfinite(dx))
+        throw UsageError("-dx " + args.get("dx") + ": the particle spacing must be a positive number");
+    return dx;
+}
+
+std::filesystem::path initialStateFile(const std::filesystem::path& caseDir)
+{
+    return caseDir / timeName(ControlDict::readStartTime(caseDir)) / "particles.h5";
+}
+
+KeptParticles keepParticles(const std::filesystem::path& stateFile, bool fluid, double dx)
+{
+    KeptParticles kept;
+    if (!std::filesystem::exists(stateFile)) return kept;
+    ParticleSet old;
+    readState(stateFile, old, kept.info);
+    kept.particles = selectFluid(old, fluid);
+    if (kept.particles.size() == 0) return kept;
+    Info << "Keeping " << kept.particles.size() << (fluid ? " fluid" : " wall/body") << " particles of "
+         << stateFile.string() << '\n';
+    if (std::abs(kept.info.dx - dx) > 1e-9 * dx)
+    {
+        std::ostringstream os;
+        if (fluid)
+            os << stateFile.string() << ": its fluid particles were seeded with dx = " << kept.info.dx
+               << ", the walls now have dx = " << dx << "; rerun seedParticles";
+        else
+            os << stateFile.string() << ": its wall particles were made with dx = " << kept.info.dx
+               << ", the fluid now has dx = " << dx << "; rerun makeBoundaryParticles";
+        warning(os.str());
+    }
+    return kept;
+}
+
+StateInfo initialStateInfo(const std::filesystem::path& caseDir, double dx, double h,
+                           const std::vector<std::string>& phaseNames)
+{
+    StateInfo info;
+    info.time = ControlDict::readStartTime(caseDir);
+    info.step = 0;
+    info.dt = 0.0;
+    info.dx = dx;
+    info.h = h;
+    info.phaseNames = phaseNames;
+    return info;
+}
 
 ParticleSet subset(const ParticleSet& p, const std::vector<std::size_t>& keep)
 {
