@@ -290,3 +290,53 @@ TEST(RigidBody, BadDictionariesNameTheKey)
         EXPECT_NE(std::string(e.what()).find("wedge"), std::string::npos) << e.what();
     }
 }
+
+// The wall-penetration guard at an acute convex corner (WallPenetrationGuard.H):
+// a 30 deg tip whose first-layer particles stop short of it (2.5 dx along the
+// top face, 1.5 dx along the lower face, as at the gong2016Lab wedge's chines).
+// A fluid particle inside the tip, beyond the end segments' dx, is put out;
+// one just below the lower face (in the fluid, but within the window behind the
+// top face's line) stays where it is.
+TEST(WallPenetrationGuard, ReachesIntoAnAcuteTipOnlyForParticlesInsideIt)
+{
+    ParticleSet p;
+    const double t30 = std::tan(M_PI / 6.0), c30 = std::cos(M_PI / 6.0), s30 = 0.5;
+    const auto wall = [&](double fx, double fy, double nx, double ny) {
+        const std::size_t k = p.push(fx - 0.5 * kDx * nx, fy - 0.5 * kDx * ny, 1000 * kDx * kDx, 1000,
+                                     ParticleKind::body, 0);
+        p.group[k] = 0; p.layer[k] = 0;
+        p.nx[k] = nx; p.ny[k] = ny; p.wx[k] = fx; p.wy[k] = fy;
+    };
+    for (int k = 2; k < 10; ++k) wall((k + 0.5) * kDx, 0.3, 0.0, 1.0);                  // top face y = 0.3
+    for (int k = 1; k < 10; ++k)                                                         // lower face
+        wall((k + 0.5) * kDx * c30, 0.3 - (k + 0.5) * kDx * s30, -s30, -c30);
+    const std::size_t inside = p.push(0.3 * kDx, 0.3 - 0.05 * kDx, 1000 * kDx * kDx, 1000, ParticleKind::fluid, 0);
+    const std::size_t below = p.push(0.6 * kDx, 0.3 - 0.72 * kDx, 1000 * kDx * kDx, 1000, ParticleKind::fluid, 0);
+    ASSERT_LT(0.72 * kDx, (0.25 + 0.5) * kDx);          // within the window behind the top face
+    ASSERT_GT((0.72 * kDx - 0.6 * kDx * t30) * c30, 0.25 * kDx);   // below the lower face, beyond minWallDistance
+    for (std::size_t i = 0; i < p.size(); ++i) p.id[i] = static_cast<std::int64_t>(i);
+    const std::int64_t idInside = p.id[inside], idBelow = p.id[below];
+
+    SphSchemes s;
+    s.dx = kDx; s.hByDx = 1.3; s.h = 1.3 * kDx; s.minWallDistance = 0.25;
+    s.hasDomain = true; s.domainMin = {-1, -1}; s.domainMax = {2, 2};
+    const auto pp = PhaseProperties::fromDictionary(Dictionary::parse(
+        "phases (water); backgroundPressure 0; water { rho0 1000; gamma 7; c0 20; }", "phaseProperties"));
+    StateInfo info;
+    info.dx = kDx; info.h = s.h; info.phaseNames = {"water"}; info.groupNames = {"tip"};
+    SphSolver solver(std::move(p), info, s, pp, {0, 0});
+    solver.preSolve();                  // the cell list the guard searches
+    SolverData& d = solver.data();
+    WallPenetrationGuard guard;
+    guard.init(d);
+    guard.apply(d);
+    const auto& P = d.p;
+    const std::size_t a = static_cast<std::size_t>(d.indexOfId[static_cast<std::size_t>(idInside)]);
+    const std::size_t b = static_cast<std::size_t>(d.indexOfId[static_cast<std::size_t>(idBelow)]);
+    // out of the tip: above the top face's line or below the lower face's
+    const bool aboveTop = P.y[a] > 0.3, belowLower = P.y[a] < 0.3 - P.x[a] * t30;
+    EXPECT_TRUE(aboveTop || belowLower) << P.x[a] << " " << P.y[a];
+    EXPECT_EQ(guard.corrections(), 1u);
+    EXPECT_DOUBLE_EQ(P.x[b], 0.6 * kDx);
+    EXPECT_DOUBLE_EQ(P.y[b], 0.3 - 0.72 * kDx);
+}

@@ -28,6 +28,15 @@
   the other face had no segment for its first dx (a wedge's apex:
   tests/regression/wedgeWagner.sh found a fluid particle inside).
 
+  At an acute convex corner (a wedge's 30 deg chine) the body is thinner
+  than dx/2 near the tip, no first-layer particle fits there, and the end
+  segments stop 1.5-2.5 dx short of the corner: there an end segment
+  reaches to the corner (where its face's line meets the other face's),
+  for particles behind both faces only (inside the tip; one below the
+  other face is in the fluid). Concave corners and right-angle or obtuse
+  ones (the corner within dx) keep dx. tests/regression/
+  gong2016LabTutorial.sh found an air particle 0.01 dx inside a chine's tip.
+
   Only particles at most 0.5 dx behind the minimum distance are corrected:
   those that can have crossed in the last step. A particle further behind a
   segment is on the far side of a thin body, not through it.
@@ -49,6 +58,15 @@ class WallPenetrationGuard
 {
     std::vector<std::int64_t> segmentIds_;   //!< ids of the layer-0 wall particles
     std::vector<double> reachMinus_, reachPlus_;   //!< per segment: extent along -t and +t, t = (-n_y, n_x)
+    //- A face's end reaching an acute convex corner: in the segment's frame
+    //  (t, n), the corner at corner t (corner < 0: the -t side) and the other
+    //  face's normal (nbt, nbn)
+    struct Tip
+    {
+        std::size_t segment;
+        double corner, nbt, nbn;
+    };
+    std::vector<Tip> tips_;                        //!< sorted by segment
     double minDistance_ = 0.0, halfLength_ = 0.0, reach_ = 0.0;
     std::size_t corrections_ = 0;
 
