@@ -1,0 +1,1 @@
+../../../../resources/geometry/gong2016LabWedge.geo
