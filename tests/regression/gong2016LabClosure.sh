@@ -28,7 +28,8 @@
 #   is about 1e6 Pa, so the pressure swings change the volume by under 1 %; what changes the
 #   sum is particles at its edge joining or leaving the cluster (one particle is 1.6 % of the
 #   bubble at dx 0.01), so 10 % is several particles: air gained or lost. Measured: 3.6 % (62 cm^2);
-# - no fluid particle inside the wedge at the 20 written times (tolerance 0).
+# - no fluid particle inside the wedge at the 20 written times (tolerance 0; sphtools.wedge_penetration,
+#   whose control with the faces 1 dx further out must find fluid).
 # Measured (2026-12-14): 9,891 particles, 153,603 steps, 14-17 minutes on one thread (25 beside
 # another run).
 # ctest-timeout: 2400
@@ -87,14 +88,9 @@ print(f"volume {1e4 * v1[0]:.1f} cm^2, within {100 * dv:.1f} % of it after the c
 if dv > 0.1:
     print("  FAIL: the bubble gains or loses air"); ok = False
 
-r = sphtools.fluid_inside_body(case, "wedge", lambda x, y, th: sphtools.wedge_corners(x, y, th, B, beta),
-                               min_times=15)
-print(f"{r['times']} written times, {r['inside']} fluid particle-times inside the wedge, "
-      f"deepest {r['deepest'] / dx:.3f} dx (tolerance 0)")
-if r["inside"]:
-    tw, pid, x, y, depth, phase = r["worst"]
-    print(f"  FAIL: particle {pid} (phase {phase}) {depth / dx:.3f} dx inside the wedge at t = {tw:g} s, "
-          f"({x:.4f}, {y:.4f})"); ok = False
+good, lines = sphtools.wedge_penetration(case, B, beta, dx, min_times=15)
+print("\n".join(lines))
+ok = ok and good
 print("PASS" if ok else "FAIL")
 sys.exit(0 if ok else 1)
 PYEOF

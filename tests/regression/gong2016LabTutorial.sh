@@ -46,22 +46,9 @@ ok = True
 last = sphtools.saved_times(case)[-1][0]
 if abs(last - tEnd) > 1e-9:
     print(f"FAIL: the last written time is {last} s, not {tEnd} s"); ok = False
-r = sphtools.fluid_inside_body(case, "wedge", lambda x, y, th: sphtools.wedge_corners(x, y, th, B, beta),
-                               min_times=7)
-print(f"{r['times']} written times, {r['inside']} fluid particle-times inside the wedge, "
-      f"deepest {r['deepest'] / dx:.3f} dx (tolerance 0)")
-if r["inside"]:
-    t, pid, x, y, depth, phase = r["worst"]
-    print(f"  FAIL: particle {pid} (phase {phase}) {depth / dx:.3f} dx inside the wedge at t = {t:g} s, "
-          f"({x:.4f}, {y:.4f})"); ok = False
-# control: the triangle grown about its centroid so that its faces lie 1 dx further out
-# (inradius 2 A / perimeter = 0.0134 m): the fluid next to the faces must be found
-grow = 1.0 + dx / (B * hw / (B + 2 * np.hypot(B / 2, hw)))
-big = sphtools.fluid_inside_body(case, "wedge", lambda x, y, th: (
-    lambda q: np.array([x, y]) + grow * (q - np.array([x, y])))(sphtools.wedge_corners(x, y, th, B, beta)))
-print(f"  control, faces 1 dx further out: {big['inside']} fluid particle-times inside")
-if not big["inside"]:
-    print("  FAIL: the control finds no fluid next to the wedge: the check cannot see a crossing"); ok = False
+good, lines = sphtools.wedge_penetration(case, B, beta, dx, min_times=7)
+print("\n".join(lines))
+ok = ok and good
 
 _, s = sphtools.postprocessing(case, "wedge", "bodyState.dat")
 t, v = s[:, 0], -s[:, 5]

@@ -64,21 +64,11 @@ for name, c in runs.items():
     speed[name] = (s[:, 0], -s[:, 5])
     if abs(last - tEnd) > 1e-9:
         print(f"{name}: FAIL: the last written time is {last} s, not {tEnd} s"); ok = False
-    r = sphtools.fluid_inside_body(c, "wedge", lambda x, y, th: sphtools.wedge_corners(x, y, th, B, beta),
-                                   min_times=9)
-    print(f"{name}: {r['times']} written times, {r['inside']} fluid particle-times inside the wedge, "
-          f"deepest {r['deepest'] / dx:.2f} dx (tolerance 0)")
-    if r["inside"]:
-        t, pid, x, y, depth, phase = r["worst"]
-        print(f"  FAIL: particle {pid} (phase {phase}) {depth / dx:.2f} dx inside the wedge at t = {t:g} s, "
-              f"({x:.4f}, {y:.4f})"); ok = False
-    # control: the triangle grown by 1.3 about its centroid (faces 0.3 x the inradius 0.067 m
-    # = 1 dx further out) must hold the water wetting the faces: the check can see a crossing
-    big = sphtools.fluid_inside_body(c, "wedge", lambda x, y, th: (
-        lambda q: np.array([x, y]) + 1.3 * (q - np.array([x, y])))(sphtools.wedge_corners(x, y, th, B, beta)))
-    print(f"  control, faces 1 dx further out: {big['inside']} fluid particle-times inside")
-    if not big["inside"]:
-        print("  FAIL: the control finds no fluid next to the wedge: the check cannot see a crossing"); ok = False
+    # sphtools.wedge_penetration: tolerance 0, and the control with the faces 1 dx further out
+    # (the triangle grown by 1.3 about its centroid) must hold the water wetting the faces
+    good, lines = sphtools.wedge_penetration(c, B, beta, dx, min_times=9, label=f"{name}: ")
+    print("\n".join(lines))
+    ok = ok and good
 
 # single vs two phases
 (t1, v1), (t2, v2) = speed["singlePhase"], speed["twoPhase"]

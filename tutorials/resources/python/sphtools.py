@@ -482,3 +482,31 @@ def fluid_inside_body(case, body, corners_of, min_times=1):
     if out["times"] < min_times:
         raise RuntimeError(f"{case}: only {out['times']} saved times (expected at least {min_times})")
     return out
+
+
+def wedge_penetration(case, breadth, beta_deg, dx, min_times=1, body="wedge", label=""):
+    """The regression tests' check that no fluid particle enters a wedge (tolerance 0), with a
+    control that can see a crossing: fluid_inside_body with the wedge's triangle
+    (wedge_corners), and with the triangle grown about its centroid so that its faces lie 1 dx
+    further out (by 1 + dx / inradius), which must hold the fluid wetting the faces.
+    Returns (ok, lines): ok when nothing is inside and the control finds fluid; lines say what
+    was found (label prefixes the first)."""
+    corners = lambda x, y, th: wedge_corners(x, y, th, breadth, beta_deg)  # noqa: E731
+    r = fluid_inside_body(case, body, corners, min_times)
+    hw = 0.5 * breadth * np.tan(np.radians(beta_deg))
+    grow = 1.0 + dx / (breadth * hw / (breadth + 2.0 * np.hypot(0.5 * breadth, hw)))
+    big = fluid_inside_body(case, body, lambda x, y, th: (
+        lambda q: np.array([x, y]) + grow * (q - np.array([x, y])))(corners(x, y, th)))
+    lines = [f"{label}{r['times']} written times, {r['inside']} fluid particle-times inside the wedge, "
+             f"deepest {r['deepest'] / dx:.3f} dx (tolerance 0)"]
+    ok = True
+    if r["inside"]:
+        t, pid, x, y, depth, phase = r["worst"]
+        lines.append(f"  FAIL: particle {pid} (phase {phase}) {depth / dx:.3f} dx inside the wedge at t = {t:g} s, "
+                     f"({x:.4f}, {y:.4f})")
+        ok = False
+    lines.append(f"  control, faces 1 dx further out: {big['inside']} fluid particle-times inside")
+    if not big["inside"]:
+        lines.append("  FAIL: the control finds no fluid next to the wedge: the check cannot see a crossing")
+        ok = False
+    return ok, lines
