@@ -8,6 +8,8 @@
 \*---------------------------------------------------------------------------*/
 #include "Dictionary.H"
 
+#include "DidYouMean.H"
+
 #include <algorithm>
 #include <cctype>
 #include <cerrno>
@@ -66,61 +68,6 @@ struct Dictionary::Entry
 
 namespace
 {
-
-std::string lower(std::string s)
-{
-    for (auto& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-    return s;
-}
-
-std::size_t levenshtein(const std::string& a0, const std::string& b0)
-{
-    const std::string a = lower(a0), b = lower(b0);
-    std::vector<std::size_t> prev(b.size() + 1), cur(b.size() + 1);
-    for (std::size_t j = 0; j <= b.size(); ++j) prev[j] = j;
-    for (std::size_t i = 1; i <= a.size(); ++i)
-    {
-        cur[0] = i;
-        for (std::size_t j = 1; j <= b.size(); ++j)
-        {
-            const std::size_t sub = prev[j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1);
-            cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, sub});
-        }
-        std::swap(prev, cur);
-    }
-    return prev[b.size()];
-}
-
-//- Closest candidate (Levenshtein <= 3, case-insensitive, or a prefix), "" if none
-std::string closest(const std::string& word, const std::vector<std::string>& candidates)
-{
-    std::string best;
-    std::size_t bestD = std::numeric_limits<std::size_t>::max();
-    const std::string lw = lower(word);
-    for (const auto& c : candidates)
-    {
-        const std::string lc = lower(c);
-        std::size_t d = levenshtein(word, c);
-        const bool prefix = !lw.empty() && !lc.empty()
-                         && (lc.rfind(lw, 0) == 0 || lw.rfind(lc, 0) == 0);
-        if (d <= 3 && d < std::max(word.size(), c.size()) && d < bestD)
-        {
-            best = c; bestD = d;
-        }
-        else if (prefix && bestD > 3)
-        {
-            best = c; bestD = 4;
-        }
-    }
-    return best;
-}
-
-std::string join(const std::vector<std::string>& v, const std::string& sep)
-{
-    std::string s;
-    for (std::size_t i = 0; i < v.size(); ++i) s += (i ? sep : "") + v[i];
-    return s;
-}
 
 std::string quoteString(const std::string& s)
 {
@@ -756,7 +703,7 @@ const Dictionary::Entry& Dictionary::lookup(const std::string& key) const
     std::string msg = file_;
     if (!scope_.empty()) msg += ":" + std::to_string(line_);
     msg += ": missing key '" + key + "' in '" + path() + "'";
-    const std::string near = closest(key, keys());
+    const std::string near = closestWord(key, keys());
     if (!near.empty()) msg += "; did you mean '" + near + "' (line " + std::to_string(find(near)->line) + ")?";
     throw FatalError(msg);
 }
@@ -1104,9 +1051,9 @@ std::string Dictionary::getChoice(const std::string& key, const std::vector<std:
     const std::string v = get<std::string>(key);
     if (std::find(valid.begin(), valid.end(), v) != valid.end()) return v;
     std::string msg = "'" + v + "' is not a valid choice";
-    const std::string near = closest(v, valid);
+    const std::string near = closestWord(v, valid);
     if (!near.empty()) msg += "; did you mean '" + near + "'?";
-    fatal(key, msg + " Valid choices: " + join(valid, ", "));
+    fatal(key, msg + " Valid choices: " + joinWords(valid));
 }
 
 std::string Dictionary::getChoiceOrDefault(const std::string& key, const std::vector<std::string>& valid,
@@ -1128,9 +1075,9 @@ void Dictionary::checkKeys(const std::vector<std::string>& allowed) const
     {
         if (std::find(allowed.begin(), allowed.end(), e->key) != allowed.end()) continue;
         std::string msg = "unknown key";
-        const std::string near = closest(e->key, allowed);
+        const std::string near = closestWord(e->key, allowed);
         if (!near.empty()) msg += "; did you mean '" + near + "'?";
-        fatal(e->key, msg + (near.empty() ? "." : "") + " Valid keys: " + join(allowed, ", "));
+        fatal(e->key, msg + (near.empty() ? "." : "") + " Valid keys: " + joinWords(allowed));
     }
 }
 

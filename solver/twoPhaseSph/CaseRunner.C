@@ -122,9 +122,10 @@ int runCase(const ArgList& args)
              << "Schemes:   kernel " << kernelNames()[static_cast<int>(d.schemes.kernel)]
              << ", dx " << d.schemes.dx << ", h " << d.schemes.h
              << ", boundary " << solver.boundary().name()
-             << ", alpha " << d.schemes.alpha << (d.schemes.viscositySwitch ? " (switch)" : " (constant)")
-             << ", XSPH " << d.schemes.xsphEpsilon
-             << ", reinit " << (d.schemes.reinit == ReinitType::MLS ? "MLS every " + std::to_string(d.schemes.reinitInterval) : std::string("none"))
+             << ", alpha " << solver.models().viscosity.alpha << (solver.models().viscosity.useSwitch ? " (switch)" : " (constant)")
+             << ", XSPH " << solver.models().xsphEpsilon
+             << ", density diffusion " << (solver.models().diffusion ? DensityDiffusion::Coefficients::typeName : "none")
+             << ", reinit " << solver.models().reinit->describe()
              << "\nPhases:   ";
         for (const auto& ph : d.phases.phases())
             Info << " " << ph.name << " (rho0 " << ph.rho0 << ", gamma " << ph.gamma << ", B " << ph.B
@@ -249,7 +250,7 @@ int runCase(const ArgList& args)
          << " wall s per simulated s, " << omp_get_max_threads() << " thread(s)\n";
     if (solver.wallGuard().active())
         Info << "Wall penetration guard: " << solver.wallGuard().corrections()
-             << " particle corrections (minWallDistance " << solver.data().schemes.minWallDistance << " dx)\n";
+             << " particle corrections (minWallDistance " << solver.wallGuard().minWallDistance() << " dx)\n";
     Info << "End\n";
     return 0;
 }

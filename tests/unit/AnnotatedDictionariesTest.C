@@ -7,6 +7,7 @@
 #include "PhaseProperties.H"
 #include "PrescribedMotion.H"
 #include "RigidBodies.H"
+#include "SphModels.H"
 #include "SphSchemes.H"
 
 #include <gtest/gtest.h>
@@ -21,8 +22,11 @@ const std::filesystem::path annotated = std::filesystem::path(SPH_SOURCE_DIR) / 
 TEST(AnnotatedDictionaries, ReadByTheirReaders)
 {
     const SphSchemes s = SphSchemes::fromDictionary(Dictionary::read(annotated / "sphSchemes"));
-    EXPECT_TRUE(s.densityDiffusion);
     EXPECT_TRUE(s.hasDomain);
+    const SphModels models = SphModels::read(s.dict);   // every model's own reader
+    EXPECT_TRUE(models.diffusion);
+    EXPECT_EQ(models.boundary->name(), "pressureInterpolation");
+    EXPECT_TRUE(models.sponge.active());
     const PhaseProperties pp = PhaseProperties::fromDictionary(Dictionary::read(annotated / "phaseProperties"));
     EXPECT_EQ(pp.size(), 2u);
     const Dictionary g = Dictionary::read(annotated / "g");

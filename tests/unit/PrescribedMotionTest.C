@@ -52,7 +52,7 @@ TEST(PrescribedMotion, DerivativesMatchFiniteDifferences)
 
 TEST(PrescribedMotion, AdvanceIsTheExactRigidMotion)
 {
-    SphSolver s = sphtest::makeTankSolver(0.02, BoundaryType::pressureInterpolation);
+    SphSolver s = sphtest::makeTankSolver(0.02, "pressureInterpolation");
     SolverData& d = s.data();
     const PrescribedMotion m = motion("motion { type oscillatingRotating; origin (0.2 0); amplitude 0.2; period 2; }");
     const ParticleSet p0 = d.p;
@@ -176,7 +176,7 @@ TEST(PrescribedMotion, RolledTankKeepsTheWaterInside)
 {
     // roll 0.1 rad at 2 rad/s about the bottom centre for 1.5 s: no fluid
     // particle may cross the moving walls (tank frame: 0 < x' < W, y' > 0)
-    SphSolver s = sphtest::makeTankSolver(0.02, BoundaryType::pressureInterpolation);
+    SphSolver s = sphtest::makeTankSolver(0.02, "pressureInterpolation");
     s.setMotion(motion("motion { type oscillatingRotating; origin (0.2 0); amplitude 0.1; omega 2; rampTime 0.5; }"));
     while (s.time() < 1.5) s.step(s.maxDeltaT(0.3));
     const double th = s.motion().state(s.time()).theta, c = std::cos(th), sn = std::sin(th);

@@ -3,6 +3,7 @@
 // hitting a free body leaves the total momentum unchanged to rounding (the
 // body's load is the reaction of the pair forces), a prescribed body moves
 // exactly, a restart continues bitwise, and bad dictionaries name the key.
+#include "TankFixture.H"
 #include "Error.H"
 #include "RigidBodies.H"
 #include "SphSolver.H"
@@ -55,13 +56,12 @@ ParticleSet makeScene(bool withFluid, double gap = 0.5 * kDx)
     return p;
 }
 
-SphSolver makeSolver(bool withFluid, BoundaryType bt, Vector2 g, const std::string& bodies)
+SphSolver makeSolver(bool withFluid, const std::string& bt, Vector2 g, const std::string& bodies)
 {
-    SphSchemes s;
-    s.dx = kDx; s.hByDx = 1.3; s.h = 1.3 * kDx;
-    s.alpha = 0.1; s.viscositySwitch = false; s.xsphEpsilon = 0.5; s.boundary = bt;
-    s.minWallDistance = 0.0;   // the guard moves particles: not a pair force, not conserved
-    s.hasDomain = true; s.domainMin = {-1, -2}; s.domainMax = {2, 2};
+    // minWallDistance 0: the guard moves particles: not a pair force, not conserved
+    const SphSchemes s = sphtest::schemes(kDx, "hByDx 1.3; artificialViscosity { alpha 0.1; switch off; }\n"
+        "XSPH { epsilon 0.5; } boundary { type " + bt + "; minWallDistance 0; }\n"
+        "domain { min (-1 -2); max (2 2); }");
     const auto pp = PhaseProperties::fromDictionary(Dictionary::parse(
         "phases (water); backgroundPressure 0; water { rho0 1000; gamma 7; c0 20; }", "phaseProperties"));
     StateInfo info;
@@ -92,7 +92,7 @@ Momentum momentum(const SphSolver& s, double mass)
 // particles move with it.
 TEST(RigidBody, FreeFallFollowsGravityExactly)
 {
-    SphSolver s = makeSolver(false, BoundaryType::pressureInterpolation, {0, -9.81},
+    SphSolver s = makeSolver(false, "pressureInterpolation", {0, -9.81},
         "bodies { block { patches (block); centreOfMass (0.5 0.3); dofs (x y rotation); mass 40; "
         "momentOfInertia 0.3; velocity (0.5 1); } }");
     const double y0 = s.particles().y[0], x0 = s.particles().x[0];
@@ -125,7 +125,7 @@ TEST(RigidBody, FreeFallFollowsGravityExactly)
 // body's load the body would not move and the fluid's momentum would change).
 TEST(RigidBody, FluidAndFreeBodyConserveMomentum)
 {
-    for (auto bt : {BoundaryType::pressureInterpolation, BoundaryType::dynamic})
+    for (auto bt : {"pressureInterpolation", "dynamic"})
     {
         const double mass = 40.0;
         SphSolver s = makeSolver(true, bt, {0, 0},
@@ -149,7 +149,7 @@ TEST(RigidBody, FluidAndFreeBodyConserveMomentum)
 TEST(RigidBody, MomentumChangesByTheWeightOnly)
 {
     const double mass = 40.0;
-    SphSolver s = makeSolver(true, BoundaryType::pressureInterpolation, {0, -9.81},
+    SphSolver s = makeSolver(true, "pressureInterpolation", {0, -9.81},
         "bodies { block { patches (block); centreOfMass (0.5 0.3); dofs (y); mass 40; } }");
     const Momentum m0 = momentum(s, mass);
     double fluidMass = 0;
@@ -174,7 +174,7 @@ TEST(RigidBody, MomentumChangesByTheWeightOnly)
 // the fluid; the fluid's load on it is still measured.
 TEST(RigidBody, PrescribedBodyMovesExactly)
 {
-    SphSolver s = makeSolver(true, BoundaryType::pressureInterpolation, {0, -9.81},
+    SphSolver s = makeSolver(true, "pressureInterpolation", {0, -9.81},
         "bodies { block { patches (block); centreOfMass (0.5 0.3); "
         "motion { type constantVelocity; velocity (0 0.5); } } }");
     for (int i = 0; i < 100; ++i) s.step(s.maxDeltaT(0.3));
@@ -197,7 +197,7 @@ TEST(RigidBody, RestartIsBitwiseIdentical)
                              "mass 40; momentOfInertia 0.3; } }";
     const auto dir = std::filesystem::temp_directory_path() / "sphBodyRestartTest";
     std::filesystem::create_directories(dir);
-    SphSolver a = makeSolver(true, BoundaryType::pressureInterpolation, {0, -9.81}, dict);
+    SphSolver a = makeSolver(true, "pressureInterpolation", {0, -9.81}, dict);
     for (int i = 0; i < 150; ++i) a.step(a.maxDeltaT(0.3));
     writeState(dir / "particles.h5", a.particles(), a.info());
     ParticleSet p; StateInfo info;
@@ -317,9 +317,8 @@ TEST(WallPenetrationGuard, ReachesIntoAnAcuteTipOnlyForParticlesInsideIt)
     for (std::size_t i = 0; i < p.size(); ++i) p.id[i] = static_cast<std::int64_t>(i);
     const std::int64_t idInside = p.id[inside], idBelow = p.id[below];
 
-    SphSchemes s;
-    s.dx = kDx; s.hByDx = 1.3; s.h = 1.3 * kDx; s.minWallDistance = 0.25;
-    s.hasDomain = true; s.domainMin = {-1, -1}; s.domainMax = {2, 2};
+    const SphSchemes s = sphtest::schemes(kDx, "hByDx 1.3; boundary { minWallDistance 0.25; type pressureInterpolation; }\n"
+                                               "domain { min (-1 -1); max (2 2); }");
     const auto pp = PhaseProperties::fromDictionary(Dictionary::parse(
         "phases (water); backgroundPressure 0; water { rho0 1000; gamma 7; c0 20; }", "phaseProperties"));
     StateInfo info;

@@ -34,7 +34,7 @@ std::uint64_t stateHash(const ParticleSet& p)
     return h;
 }
 
-std::uint64_t run(BoundaryType bt)
+std::uint64_t run(const std::string& bt)
 {
     SphSolver s = sphtest::makeTankSolver(0.03, bt);
     s.setMotion(PrescribedMotion::fromDictionary(
@@ -48,7 +48,7 @@ std::uint64_t run(BoundaryType bt)
 
 TEST(SinglePhase, BitwiseUnchangedByTheTwoPhaseCode)
 {
-    const std::uint64_t pi = run(BoundaryType::pressureInterpolation), dyn = run(BoundaryType::dynamic);
+    const std::uint64_t pi = run("pressureInterpolation"), dyn = run("dynamic");
     std::cout << std::hex << "hashes: pressureInterpolation 0x" << pi << ", dynamic 0x" << dyn << std::dec << "\n";
     EXPECT_EQ(pi, 0x4bae6fb5ec1217full);
     EXPECT_EQ(dyn, 0xcad9e297fffe98f5ull);

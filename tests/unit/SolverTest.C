@@ -45,7 +45,7 @@ double maxFluidSpeed(const SphSolver& s)
 
 TEST(Solver, StillWaterStaysHydrostaticPressureInterpolation)
 {
-    SphSolver s = sphtest::makeTankSolver(0.02, BoundaryType::pressureInterpolation);
+    SphSolver s = sphtest::makeTankSolver(0.02, "pressureInterpolation");
     run(s, 1.0);
     const double H = 0.3, ref = 1000 * 9.81 * H;
     // 2 %: the tolerance for the hydrostatic test; after 1 s the
@@ -59,8 +59,8 @@ TEST(Solver, StillWaterStaysHydrostaticWithDensityDiffusion)
 {
     // delta-SPH with the hydrostatic correction must not drive the column
     // away from rho g (H - y): same tolerances as without it
-    SphSolver s = sphtest::makeTankSolver(0.02, BoundaryType::pressureInterpolation);
-    s.data().schemes.densityDiffusion = true;
+    SphSolver s = sphtest::makeTankSolver(0.02, "pressureInterpolation", 0.3, 0.4,
+                                          "densityDiffusion { type MolteniColagrossi2009; }");
     run(s, 1.0);
     const double H = 0.3, ref = 1000 * 9.81 * H;
     EXPECT_NEAR(bottomWallPressure(s, 0.4) / ref, 1.0, 0.02);
@@ -73,10 +73,8 @@ TEST(Solver, DensityDiffusionWithoutHydrostaticCorrectionDrifts)
     // density gradient itself; the bottom pressure then falls measurably
     // (> 0.5 %) below rho g H within 1 s. This is why the correction is on
     // by default, and it shows the test above can fail.
-    SphSolver s = sphtest::makeTankSolver(0.02, BoundaryType::pressureInterpolation);
-    s.data().schemes.densityDiffusion = true;
-    s.data().schemes.diffusionHydrostatic = false;
-    s.data().schemes.diffusionDelta = 0.5;
+    SphSolver s = sphtest::makeTankSolver(0.02, "pressureInterpolation", 0.3, 0.4,
+        "densityDiffusion { type MolteniColagrossi2009; hydrostaticCorrection off; delta 0.5; }");
     run(s, 1.0);
     const double ref = 1000 * 9.81 * 0.3;
     EXPECT_GT(std::abs(bottomWallPressure(s, 0.4) / ref - 1.0), 0.005);
@@ -84,7 +82,7 @@ TEST(Solver, DensityDiffusionWithoutHydrostaticCorrectionDrifts)
 
 TEST(Solver, StillWaterStaysPutDynamicBoundary)
 {
-    SphSolver s = sphtest::makeTankSolver(0.02, BoundaryType::dynamic);
+    SphSolver s = sphtest::makeTankSolver(0.02, "dynamic");
     run(s, 1.0);
     // the dynamic boundary holds the water, no particle below the wall surface,
     // spurious speeds below 5 % of sqrt(gH) (it is the noisier treatment)
@@ -98,8 +96,8 @@ TEST(Solver, RestartIsBitwiseIdentical)
 {
     const auto dir = std::filesystem::temp_directory_path() / "sphRestartTest";
     std::filesystem::create_directories(dir);
-    SphSolver a = sphtest::makeTankSolver(0.03, BoundaryType::pressureInterpolation);
-    SphSolver b = sphtest::makeTankSolver(0.03, BoundaryType::pressureInterpolation);
+    SphSolver a = sphtest::makeTankSolver(0.03, "pressureInterpolation");
+    SphSolver b = sphtest::makeTankSolver(0.03, "pressureInterpolation");
     // 45 steps: crosses two MLS re-initialisations (every 20)
     for (int i = 0; i < 25; ++i) { a.step(a.maxDeltaT(0.3)); b.step(b.maxDeltaT(0.3)); }
     writeState(dir / "particles.h5", b.particles(), b.info());
@@ -139,7 +137,7 @@ TEST(Solver, RestartIsBitwiseIdentical)
 // fails it: the fluid's velocity instead gives 0.26 and -0.13 J/m).
 TEST(Solver, WallImpulseIsTheFluidsMomentumChange)
 {
-    for (auto bt : {BoundaryType::pressureInterpolation, BoundaryType::dynamic})
+    for (auto bt : {"pressureInterpolation", "dynamic"})
     {
         SphSolver s = sphtest::makeTankSolver(0.02, bt);
         s.setMotion(PrescribedMotion::fromDictionary(
@@ -179,7 +177,7 @@ TEST(Solver, WallImpulseIsTheFluidsMomentumChange)
 
 TEST(Solver, DivergenceNamesStepTimeAndParticle)
 {
-    SphSolver s = sphtest::makeTankSolver(0.03, BoundaryType::pressureInterpolation);
+    SphSolver s = sphtest::makeTankSolver(0.03, "pressureInterpolation");
     // a time step 1000x the CFL limit blows the column up
     try
     {
@@ -205,8 +203,7 @@ TEST(Solver, TwoPhaseTimeStepFollowsTheInterfaceStiffness)
     const auto pp = PhaseProperties::fromDictionary(Dictionary::parse(
         "phases (water air); backgroundPressure 1000; water { rho0 1000; gamma 7; B 2.8e6; }"
         "air { rho0 1; gamma 1.4; B 101325; }", "phaseProperties"));
-    SphSchemes s;
-    s.dx = dx; s.hByDx = 1.3; s.h = h; s.boundary = BoundaryType::pressureInterpolation;
+    const SphSchemes s = sphtest::schemes(dx, "hByDx 1.3; boundary { type pressureInterpolation; }");
     StateInfo info;
     info.dx = dx; info.h = h; info.phaseNames = {"water", "air"}; info.groupNames = {"tank"};
     ParticleSet water = sphtest::makeTank(0.4, 0.4, dx, 3, 1000, 2.8e6, 0.0, 0.5);
@@ -234,9 +231,8 @@ TEST(Solver, LaminarViscosityIsNuLaplacianU)
     const double dx = 0.01, h = 1.3 * dx, nu = 1e-3, a = 3.0, b = 0.7;
     const auto pp = PhaseProperties::fromDictionary(Dictionary::parse(
         "phases (water); water { rho0 1000; gamma 7; c0 20; nu 1e-3; }", "phaseProperties"));
-    SphSchemes s;
-    s.dx = dx; s.hByDx = 1.3; s.h = h; s.alpha = 0.0; s.viscositySwitch = false; s.xsphEpsilon = 0.0;
-    s.boundary = BoundaryType::dynamic;
+    const SphSchemes s = sphtest::schemes(dx, "hByDx 1.3; artificialViscosity { alpha 0; switch off; }\n"
+                                              "boundary { type dynamic; }");
     StateInfo info;
     info.dx = dx; info.h = h; info.phaseNames = {"water"};
     for (int shape = 0; shape < 2; ++shape)

@@ -1,6 +1,10 @@
-// system/sphSchemes: defaults, every model choice, and the errors a user
-// meets (unknown key with the file line, wrong type name, out-of-range value).
+// system/sphSchemes and its models (each read by its own reader, SphModels):
+// defaults, every model choice, and the errors a user meets (unknown key with
+// the file line, wrong type name, out-of-range value).
 #include "Error.H"
+#include "MlsReinit_ColagrossiLandrini2003.H"
+#include "PressureInterpolationBoundary_Gong2016.H"
+#include "SphModels.H"
 #include "SphSchemes.H"
 
 #include <gtest/gtest.h>
@@ -17,7 +21,7 @@ SphSchemes parse(const std::string& text)
 
 std::string error(const std::string& text)
 {
-    try { parse(text); }
+    try { SphModels::read(parse(text).dict); }
     catch (const FatalError& e) { return e.what(); }
     return "no error";
 }
@@ -29,12 +33,20 @@ TEST(SphSchemes, DefaultsAreThePapers)
     const SphSchemes s = parse("particleSpacing 0.01;");
     EXPECT_DOUBLE_EQ(s.h, 0.013);
     EXPECT_EQ(s.kernel, KernelType::cubicSpline);
-    EXPECT_EQ(s.boundary, BoundaryType::pressureInterpolation);
-    EXPECT_EQ(s.reinit, ReinitType::MLS);
-    EXPECT_EQ(s.reinitInterval, 20);
-    EXPECT_DOUBLE_EQ(s.projectionDistance, 3.0);
-    EXPECT_FALSE(s.densityDiffusion);
     EXPECT_DOUBLE_EQ(s.support(), 0.026);
+    const SphModels m = SphModels::read(s.dict);
+    EXPECT_EQ(m.boundary->name(), "pressureInterpolation");
+    EXPECT_EQ(m.reinit->name(), "MLS");
+    EXPECT_EQ(dynamic_cast<const MlsReinit_ColagrossiLandrini2003&>(*m.reinit).interval(), 20);
+    EXPECT_TRUE(m.reinit->due(40));
+    EXPECT_FALSE(m.reinit->due(41));
+    EXPECT_FALSE(m.diffusion);
+    EXPECT_DOUBLE_EQ(m.viscosity.alpha, 0.01);
+    EXPECT_TRUE(m.viscosity.switched());
+    EXPECT_DOUBLE_EQ(m.viscosity.eta, 0.01);
+    EXPECT_DOUBLE_EQ(m.xsphEpsilon, 0.0);
+    EXPECT_DOUBLE_EQ(m.guard.minWallDistance(), 0.25);
+    EXPECT_FALSE(m.sponge.active());
 }
 
 TEST(SphSchemes, EveryChoice)
@@ -48,15 +60,20 @@ TEST(SphSchemes, EveryChoice)
         "boundary { type dynamic; projectionDistance 2; minWallDistance 0; }"
         "domain { min (-1 -1); max (4 2); }");
     EXPECT_EQ(s.kernel, KernelType::WendlandC2);
-    EXPECT_FALSE(s.viscositySwitch);
-    EXPECT_EQ(s.reinit, ReinitType::none);
-    EXPECT_TRUE(s.densityDiffusion);
-    EXPECT_DOUBLE_EQ(s.diffusionDelta, 0.2);
-    EXPECT_FALSE(s.diffusionHydrostatic);
-    // switching the boundary type keeps the other type's coefficients valid
-    EXPECT_EQ(s.boundary, BoundaryType::dynamic);
-    EXPECT_DOUBLE_EQ(s.minWallDistance, 0.0);
     EXPECT_TRUE(s.hasDomain);
+    const SphModels m = SphModels::read(s.dict);
+    EXPECT_DOUBLE_EQ(m.viscosity.alpha, 0.1);
+    EXPECT_FALSE(m.viscosity.switched());
+    EXPECT_DOUBLE_EQ(m.xsphEpsilon, 0.5);
+    EXPECT_EQ(m.reinit->name(), "none");
+    EXPECT_FALSE(m.reinit->due(20));
+    ASSERT_TRUE(m.diffusion);
+    EXPECT_DOUBLE_EQ(m.diffusion->delta, 0.2);
+    EXPECT_FALSE(m.diffusion->hydrostatic);
+    // switching the boundary type keeps the other type's coefficients valid
+    EXPECT_EQ(m.boundary->name(), "dynamic");
+    EXPECT_TRUE(m.boundary->wallsIntegrateDensity());
+    EXPECT_DOUBLE_EQ(m.guard.minWallDistance(), 0.0);
 }
 
 TEST(SphSchemes, ErrorsNameFileLineAndKey)
@@ -67,7 +84,24 @@ TEST(SphSchemes, ErrorsNameFileLineAndKey)
     e = error("particleSpacing 0.01; kernel gaussian;");
     EXPECT_NE(e.find("WendlandC2"), std::string::npos) << e;              // lists the valid kernels
     e = error("particleSpacing 0.01; boundary { type mirror; }");
-    EXPECT_NE(e.find("pressureInterpolation"), std::string::npos) << e;
+    EXPECT_NE(e.find("pressureInterpolation"), std::string::npos) << e;   // lists the valid types
+    EXPECT_NE(e.find("dynamic"), std::string::npos) << e;
+    e = error("particleSpacing 0.01;\nboundary { type dynamik; }");
+    EXPECT_NE(e.find("system/sphSchemes:2"), std::string::npos) << e;
+    EXPECT_NE(e.find("boundary/type"), std::string::npos) << e;
+    EXPECT_NE(e.find("did you mean 'dynamic'?"), std::string::npos) << e;
+    e = error("particleSpacing 0.01;\nboundary { type dynamic; sensorRadiuss 2; }");
+    EXPECT_NE(e.find("did you mean 'sensorRadius'?"), std::string::npos) << e;   // keys of every type
+    e = error("particleSpacing 0.01;\nboundary { type pressureInterpolation; projectionDistance 20; }");
+    EXPECT_NE(e.find("boundary/projectionDistance"), std::string::npos) << e;
+    e = error("particleSpacing 0.01;\ndensityReinitialisation { type Shepard; }");
+    EXPECT_NE(e.find("Valid choices: MLS, none"), std::string::npos) << e;
+    e = error("particleSpacing 0.01;\ndensityReinitialisation { type MLS; interval 0; }");
+    EXPECT_NE(e.find("densityReinitialisation/interval"), std::string::npos) << e;
+    e = error("particleSpacing 0.01;\ndensityDiffusion { type MolteniColagrossi; }");
+    EXPECT_NE(e.find("did you mean 'MolteniColagrossi2009'?"), std::string::npos) << e;
+    e = error("particleSpacing 0.01;\nartificialViscosity { alpha 0.1; swich off; }");
+    EXPECT_NE(e.find("did you mean 'switch'?"), std::string::npos) << e;
     e = error("particleSpacing 0.01; XSPH { epsilon 2; }");
     EXPECT_NE(e.find("epsilon"), std::string::npos) << e;
     e = error("hByDx 1.3;");
@@ -76,4 +110,18 @@ TEST(SphSchemes, ErrorsNameFileLineAndKey)
     EXPECT_NE(e.find("max"), std::string::npos) << e;
     e = error("particleSpacing 0.01; densityDiffusion { type none; deltaa 0.1; }");
     EXPECT_NE(e.find("deltaa"), std::string::npos) << e;
+}
+
+TEST(SphSchemes, ProjectionDistanceIsThePressureInterpolationBoundarys)
+{
+    // each treatment reads its own coefficients: the same dictionary with
+    // another projection distance gives another treatment object
+    const SphModels a = SphModels::read(parse("particleSpacing 0.01; boundary { type pressureInterpolation; }").dict);
+    const SphModels b = SphModels::read(
+        parse("particleSpacing 0.01; boundary { type pressureInterpolation; projectionDistance 2; }").dict);
+    const auto& pa = dynamic_cast<const PressureInterpolationBoundary_Gong2016&>(*a.boundary);
+    const auto& pb = dynamic_cast<const PressureInterpolationBoundary_Gong2016&>(*b.boundary);
+    EXPECT_DOUBLE_EQ(pa.projectionDistance(), 3.0);
+    EXPECT_DOUBLE_EQ(pb.projectionDistance(), 2.0);
+    EXPECT_EQ(BoundaryTreatment::table().types(), (std::vector<std::string>{"dynamic", "pressureInterpolation"}));
 }

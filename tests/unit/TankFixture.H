@@ -8,6 +8,8 @@
 #include "SphSolver.H"
 
 #include <cmath>
+#include <sstream>
+#include <string>
 
 namespace sphtest
 {
@@ -54,14 +56,26 @@ inline sph::ParticleSet makeTank(double W, double H, double dx, int nLayer, doub
     return p;
 }
 
-inline sph::SphSolver makeTankSolver(double dx, sph::BoundaryType bt, double H = 0.3, double W = 0.4)
+//- system/sphSchemes with particleSpacing dx (to the last digit) and the
+//  given entries (the models at their defaults otherwise)
+inline sph::SphSchemes schemes(double dx, const std::string& entries = "")
+{
+    std::ostringstream os;
+    os.precision(17);
+    os << "particleSpacing " << dx << ";\n" << entries;
+    return sph::SphSchemes::parse(os.str());
+}
+
+//- The tank's solver: boundary type bt, alpha 0.05 without the switch, XSPH
+//  0.5, and any further sphSchemes entries
+inline sph::SphSolver makeTankSolver(double dx, const std::string& bt, double H = 0.3, double W = 0.4,
+                                     const std::string& moreSchemes = "")
 {
     using namespace sph;
     const double rho0 = 1000, c0 = 25, g = 9.81;
     const double B = rho0 * c0 * c0 / 7.0;
-    SphSchemes s;
-    s.dx = dx; s.hByDx = 1.3; s.h = 1.3 * dx;
-    s.alpha = 0.05; s.viscositySwitch = false; s.xsphEpsilon = 0.5; s.boundary = bt;
+    const SphSchemes s = schemes(dx, "hByDx 1.3; artificialViscosity { alpha 0.05; switch off; }\n"
+                                     "XSPH { epsilon 0.5; }\nboundary { type " + bt + "; }\n" + moreSchemes);
     const auto pp = PhaseProperties::fromDictionary(Dictionary::parse(
         "phases (water); water { rho0 1000; gamma 7; c0 25; }", "phaseProperties"));
     StateInfo info;

@@ -1,1 +1,1 @@
-sph_application(chebyshevFilter SOURCES main.C LIBS sph::sph sph::io sph::core)
+sph_application(chebyshevFilter SOURCES main.C LIBS sph::signal sph::io sph::core)

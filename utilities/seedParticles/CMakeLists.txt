@@ -1,1 +1,1 @@
-sph_application(seedParticles SOURCES main.C LIBS sph::sph sph::io sph::core)
+sph_application(seedParticles SOURCES main.C LIBS sph::geometry sph::sph sph::io sph::core)

@@ -6,10 +6,22 @@
 namespace sph
 {
 
-std::unique_ptr<BoundaryTreatment> makeBoundaryTreatment(BoundaryType t)
+const BoundaryTreatment::Table& BoundaryTreatment::table()
 {
-    if (t == BoundaryType::dynamic) return std::make_unique<DynamicBoundary_GomezGesteira2004>();
-    return std::make_unique<PressureInterpolationBoundary_Gong2016>();
+    static const Table t("boundary", {
+        Table::model<DynamicBoundary_GomezGesteira2004>(),
+        Table::model<PressureInterpolationBoundary_Gong2016>(),
+    });
+    return t;
+}
+
+std::unique_ptr<BoundaryTreatment> BoundaryTreatment::New(const Dictionary& sphSchemes)
+{
+    if (!sphSchemes.found("boundary")) return table().make(PressureInterpolationBoundary_Gong2016::typeName, Dictionary());
+    const Dictionary& b = sphSchemes.subDict("boundary");
+    const std::string type = b.getChoice("type", table().types());
+    b.checkKeys(table().keys(commonKeys()));
+    return table().make(type, b);
 }
 
 } // namespace sph

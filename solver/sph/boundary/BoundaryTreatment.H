@@ -2,15 +2,23 @@
   twoPhaseSph: BoundaryTreatment
 
   How wall (and body) particles get their pressure and density each step,
-  chosen by `boundary { type ...; }` in system/sphSchemes:
+  chosen by `boundary { type ...; }` in system/sphSchemes from the table in
+  BoundaryTreatment.C, one line per treatment:
 
   - dynamic               DynamicBoundary_GomezGesteira2004.H
-  - pressureInterpolation PressureInterpolationBoundary_Gong2016.H
+  - pressureInterpolation PressureInterpolationBoundary_Gong2016.H (default)
+
+  Each treatment reads its own coefficients from the `boundary` dictionary
+  in its constructor (and owns their defaults); `minWallDistance` there is
+  WallPenetrationGuard's, whatever the type. A treatment whose wall
+  particles follow the continuity equation says so (wallsIntegrateDensity):
+  the pair loop then sums continuity for them too (ContinuityWithWalls).
 
   One virtual call per step (not per pair): the stage, not the hot loop.
 \*---------------------------------------------------------------------------*/
 #pragma once
 
+#include "SelectionTable.H"
 #include "SolverData.H"
 
 #include <memory>
@@ -22,6 +30,15 @@ namespace sph
 class BoundaryTreatment
 {
 public:
+    using Table = SelectionTable<BoundaryTreatment, const Dictionary&>;
+    //- type -> constructor, one line per treatment (BoundaryTreatment.C)
+    static const Table& table();
+    //- The keys of `boundary` that belong to no treatment
+    static std::vector<std::string> commonKeys() { return {"type", "minWallDistance"}; }
+    //- The treatment of `boundary` in system/sphSchemes (the default
+    //  treatment if there is none), its coefficients read and checked
+    static std::unique_ptr<BoundaryTreatment> New(const Dictionary& sphSchemes);
+
     virtual ~BoundaryTreatment() = default;
     virtual std::string name() const = 0;
     //- Called once after the particles are loaded (walls do not change)
@@ -32,7 +49,5 @@ public:
     //- Whether wall densities follow the continuity equation (eq. 3)
     virtual bool wallsIntegrateDensity() const = 0;
 };
-
-std::unique_ptr<BoundaryTreatment> makeBoundaryTreatment(BoundaryType t);
 
 } // namespace sph

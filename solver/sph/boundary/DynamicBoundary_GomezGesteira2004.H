@@ -20,7 +20,11 @@ namespace sph
 class DynamicBoundary_GomezGesteira2004 : public BoundaryTreatment
 {
 public:
-    std::string name() const override { return "dynamic"; }
+    static constexpr const char* typeName = "dynamic";
+    static std::vector<std::string> coefficientKeys() { return {}; }
+    explicit DynamicBoundary_GomezGesteira2004(const Dictionary&) {}
+
+    std::string name() const override { return typeName; }
     void updateWalls(SolverData& d) override;
     bool wallsIntegrateDensity() const override { return true; }
 };

@@ -8,13 +8,20 @@
 namespace sph
 {
 
+PressureInterpolationBoundary_Gong2016::PressureInterpolationBoundary_Gong2016(const Dictionary& coeffs)
+{
+    projectionDistance_ = coeffs.getOrDefaultInRange<double>("projectionDistance", projectionDistance_, 0.5, 10.0);
+    sensorRadius_ = coeffs.getOrDefaultInRange<double>("sensorRadius", sensorRadius_, 0.1, 10.0);
+    layerExtrapolation_ = coeffs.getOrDefault<bool>("layerExtrapolation", layerExtrapolation_);
+}
+
 void PressureInterpolationBoundary_Gong2016::init(SolverData& d)
 {
     const auto& P = d.p;
     const double h = d.schemes.h;
     segLength_ = d.schemes.dx;
-    distance_ = d.schemes.projectionDistance * h;
-    const double rs = d.schemes.sensorRadius * h;
+    distance_ = projectionDistance_ * h;
+    const double rs = sensorRadius_ * h;
 
     segmentIds_.clear();
     wallIds_.clear();
@@ -113,7 +120,7 @@ void PressureInterpolationBoundary_Gong2016::updateWalls(SolverData& d)
 
     // 3-5: eq. (15) per wall particle (uniform dS_i = dx cancels)
     const auto& phases = d.phases.phases();
-    const bool extrap = d.schemes.layerExtrapolation;
+    const bool extrap = layerExtrapolation_;
     const std::size_t nw = wallIds_.size();
     #pragma omp parallel for schedule(static)
     for (std::size_t w = 0; w < nw; ++w)

@@ -54,9 +54,23 @@ class PressureInterpolationBoundary_Gong2016 : public BoundaryTreatment
     std::vector<std::uint32_t> segCount_;
     std::vector<std::int64_t> wallIds_;           //!< ids of all wall particles
     double segLength_ = 0.0, distance_ = 0.0;
+    // coefficients (the boundary dictionary; see the header for defaults)
+    double projectionDistance_ = 3.0;   //!< d / h of eq. (15) and Fig. 1: the paper's 3h
+    double sensorRadius_ = 2.0;         //!< S_sensor half length / h
+    bool layerExtrapolation_ = true;    //!< hydrostatic continuation to each wall layer
 
 public:
-    std::string name() const override { return "pressureInterpolation"; }
+    static constexpr const char* typeName = "pressureInterpolation";
+    static std::vector<std::string> coefficientKeys()
+    {
+        return {"projectionDistance", "sensorRadius", "layerExtrapolation"};
+    }
+    //- Reads projectionDistance (default 3, 0.5..10), sensorRadius (2,
+    //  0.1..10), layerExtrapolation (on)
+    explicit PressureInterpolationBoundary_Gong2016(const Dictionary& coeffs);
+
+    std::string name() const override { return typeName; }
+    double projectionDistance() const { return projectionDistance_; }
     void init(SolverData& d) override;
     void updateWalls(SolverData& d) override;
     bool wallsIntegrateDensity() const override { return false; }

@@ -6,6 +6,12 @@
 namespace sph
 {
 
+WallPenetrationGuard::WallPenetrationGuard(const Dictionary& sphSchemes)
+{
+    if (const Dictionary* b = sphSchemes.findDict("boundary"))
+        minWallDistance_ = b->getOrDefaultInRange<double>("minWallDistance", minWallDistance_, 0.0, 0.5);
+}
+
 void WallPenetrationGuard::init(const SolverData& d)
 {
     const auto& P = d.p;
@@ -13,7 +19,7 @@ void WallPenetrationGuard::init(const SolverData& d)
     for (std::size_t i = 0; i < P.size(); ++i)
         if (P.kind[i] != 0 && P.layer[i] == 0) segmentIds_.push_back(P.id[i]);
     std::sort(segmentIds_.begin(), segmentIds_.end());
-    minDistance_ = d.schemes.minWallDistance * d.schemes.dx;
+    minDistance_ = minWallDistance_ * d.schemes.dx;
     halfLength_ = 0.5 * d.schemes.dx;
 
     // each segment's extent on both sides: half way to the same face's next

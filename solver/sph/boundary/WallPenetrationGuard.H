@@ -67,10 +67,17 @@ class WallPenetrationGuard
         double corner, nbt, nbn;
     };
     std::vector<Tip> tips_;                        //!< sorted by segment
+    double minWallDistance_ = 0.25;   //!< / dx (boundary/minWallDistance)
     double minDistance_ = 0.0, halfLength_ = 0.0, reach_ = 0.0;
     std::size_t corrections_ = 0;
 
 public:
+    WallPenetrationGuard() = default;
+    //- minWallDistance of the `boundary` dictionary of system/sphSchemes:
+    //  default 0.25 dx, 0..0.5 (0: off); why 0.25 in the header
+    explicit WallPenetrationGuard(const Dictionary& sphSchemes);
+    double minWallDistance() const { return minWallDistance_; }
+
     void init(const SolverData& d);
     //- Correct positions and velocities after the drift of a step (the
     //  cell list is that of the step's start; the search reaches 2h further)

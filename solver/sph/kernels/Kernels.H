@@ -33,6 +33,12 @@ inline KernelType kernelFromName(const std::string& n)
     throw FatalError("unknown kernel '" + n + "'; valid kernels: cubicSpline WendlandC2");
 }
 
+//- The kernel's support radius / h
+inline double kernelSupportFactor(KernelType t)
+{
+    return t == KernelType::WendlandC2 ? WendlandC2::supportFactor : CubicSpline::supportFactor;
+}
+
 template<class Fn>
 decltype(auto) withKernel(KernelType t, double h, Fn&& fn)
 {

@@ -189,7 +189,7 @@ void RigidBodies::init(SolverData& d) const
                              "has no free body of that name under 'bodies': add it back, or restart from a "
                              "state file of makeBoundaryParticles");
     }
-    d.bodyShare.assign(d.p.size() * bodies_.size() * 6, 0.0);
+    d.bodyShare.assign(d.p.size() * bodies_.size() * bodyLoad::size, 0.0);
     d.info.bodies.clear();
     for (const auto& s : d.bodies)
         if (s.free)
@@ -201,22 +201,23 @@ void RigidBodies::collectLoads(SolverData& d) const
     const std::size_t nb = bodies_.size();
     if (nb == 0) return;
     const auto& P = d.p;
-    std::vector<double> sum(6 * nb, 0.0);
+    const std::size_t nq = bodyLoad::size * nb;
+    std::vector<double> sum(nq, 0.0);
     for (std::size_t a = 0; a < P.size(); ++a)
     {
-        if (P.kind[a] != 0) continue;
-        const double* s = d.bodyShare.data() + a * 6 * nb;
-        for (std::size_t q = 0; q < 6 * nb; ++q) sum[q] += P.m[a] * s[q];
+        if (!P.isFluid(a)) continue;
+        const double* s = d.bodyShare.data() + a * nq;
+        for (std::size_t q = 0; q < nq; ++q) sum[q] += P.m[a] * s[q];
     }
     for (std::size_t j = 0; j < nb; ++j)
     {
         // the body's load is the reaction: minus what its particles gave the fluid
-        const double* s = sum.data() + 6 * j;
+        const double* s = sum.data() + bodyLoad::size * j;
         BodyState& b = d.bodies[j];
-        b.forcePressure = {-s[0], -s[1]};
-        b.forceViscous = {-s[2], -s[3]};
-        b.momentPressure = -s[4];
-        b.momentViscous = -s[5];
+        b.forcePressure = {-s[bodyLoad::pressureX], -s[bodyLoad::pressureY]};
+        b.forceViscous = {-s[bodyLoad::viscousX], -s[bodyLoad::viscousY]};
+        b.momentPressure = -s[bodyLoad::momentPressure];
+        b.momentViscous = -s[bodyLoad::momentViscous];
         b.haveLoad = true;
     }
 }

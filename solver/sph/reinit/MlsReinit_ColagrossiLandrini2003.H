@@ -21,6 +21,7 @@
 \*---------------------------------------------------------------------------*/
 #pragma once
 
+#include "DensityReinitialisation.H"
 #include "SolverData.H"
 
 #include <Eigen/Dense>
@@ -35,7 +36,7 @@ void mlsReinitialise(SolverData& d, const Kernel& K, std::vector<double>& newRho
 {
     auto& P = d.p;
     const std::size_t n = P.size();
-    const double sup2 = 4.0 * K.h * K.h;
+    const double sup = Kernel::supportFactor * K.h, sup2 = sup * sup;
     const double* x = P.x.data(); const double* y = P.y.data();
     const double* rho = P.rho.data(); const double* m = P.m.data();
     const std::uint8_t* kind = P.kind.data();
@@ -94,5 +95,24 @@ void mlsReinitialise(SolverData& d, const Kernel& K, std::vector<double>& newRho
     }
     P.rho.swap(newRho);
 }
+
+//- The method as the solver selects it: every `interval` steps
+class MlsReinit_ColagrossiLandrini2003 : public DensityReinitialisation
+{
+    int interval_ = 20;   //!< [steps]: the paper's
+    std::vector<double> buf_;
+
+public:
+    static constexpr const char* typeName = "MLS";
+    static std::vector<std::string> coefficientKeys() { return {"interval"}; }
+    //- Reads interval (default 20, 1..1e6)
+    explicit MlsReinit_ColagrossiLandrini2003(const Dictionary& coeffs);
+
+    std::string name() const override { return typeName; }
+    int interval() const { return interval_; }
+    bool due(std::int64_t step) const override { return step % interval_ == 0; }
+    void apply(SolverData& d) override;
+    std::string describe() const override { return "MLS every " + std::to_string(interval_) + " steps"; }
+};
 
 } // namespace sph

@@ -25,6 +25,15 @@ namespace sph
 //  refuses more)
 constexpr std::size_t maxRigidBodies = 8;
 
+//- The layout of one fluid particle's share of one body's load
+//  (SolverData::bodyShare): the part of its acceleration due to the body's
+//  particles, pressure and viscous, and their moments (r_b - X_j) x a_ab
+//  about the body's centre of mass
+namespace bodyLoad
+{
+enum : std::size_t { pressureX, pressureY, viscousX, viscousY, momentPressure, momentViscous, size };
+}
+
 //- A rigid body's kinematics and the fluid's load on it (RigidBodies.H)
 struct BodyState
 {
@@ -75,9 +84,8 @@ struct SolverData
     std::vector<double> wallRho, wallC, wallM;
 
     // Rigid bodies (RigidBodies.H): bodyOfGroup[group] = body index or -1;
-    // bodyShare[(a * bodies.size() + j) * 6 + ...] the part of fluid particle
-    // a's acceleration due to body j's particles: pressure x y, viscous x y,
-    // and their moments (r_b - X_j) x a_ab, pressure and viscous
+    // bodyShare[(a * bodies.size() + j) * bodyLoad::size + bodyLoad::...]
+    // fluid particle a's share of body j's load
     std::vector<BodyState> bodies;
     std::vector<int> bodyOfGroup;
     std::vector<double> bodyShare;
@@ -90,7 +98,7 @@ struct SolverData
         const std::size_t n = p.size();
         for (auto* a : {&un, &vn, &rhon, &c, &k, &xu, &xv, &wax, &way, &wpw}) a->assign(n, 0.0);
         indexOfId.assign(n, -1);
-        bodyShare.assign(n * bodies.size() * 6, 0.0);
+        bodyShare.assign(n * bodies.size() * bodyLoad::size, 0.0);
     }
 };
 

@@ -2,38 +2,16 @@
 
 #include "CellSort.H"
 #include "Kernels.H"
-#include "MlsReinit_ColagrossiLandrini2003.H"
 #include "WallPhaseStates.H"
-#include "WcsphForces_ColagrossiLandrini2003.H"
+#include "PairRates.H"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <sstream>
-#include <type_traits>
 
 namespace sph
 {
-
-namespace
-{
-
-template<class F>
-void withBool(bool b, F&& f)
-{
-    if (b) f(std::true_type{}); else f(std::false_type{});
-}
-
-//- Call f with std::bool_constant arguments for seven run-time bools
-template<class F>
-void withBools(bool a, bool b, bool c, bool d, bool e, bool g, bool h, F&& f)
-{
-    withBool(a, [&](auto A) { withBool(b, [&](auto B) { withBool(c, [&](auto C) {
-        withBool(d, [&](auto D) { withBool(e, [&](auto E) { withBool(g, [&](auto G) { withBool(h, [&](auto H) {
-            f(A, B, C, D, E, G, H); }); }); }); }); }); }); });
-}
-
-} // namespace
 
 SphSolver::SphSolver(ParticleSet particles, StateInfo info, SphSchemes schemes,
                      PhaseProperties phases, Vector2 g)
@@ -71,9 +49,9 @@ SphSolver::SphSolver(ParticleSet particles, StateInfo info, SphSchemes schemes,
     setDomain();
     updateParticleIndex(d_);
 
-    boundary_ = makeBoundaryTreatment(schemes.boundary);
-    boundary_->init(d_);
-    guard_.init(d_);
+    models_ = SphModels::read(d_.schemes.dict);
+    models_.boundary->init(d_);
+    models_.guard.init(d_);
 
     // phases present (fluid, and the walls' for dynamic walls: their pressure
     // follows their own EOS from the continuity of all their neighbours)
@@ -81,7 +59,7 @@ SphSolver::SphSolver(ParticleSet particles, StateInfo info, SphSchemes schemes,
     for (std::size_t i = 0; i < P.size(); ++i)
         ++(P.kind[i] == 0 ? nFluidOf : nWallOf)[static_cast<std::size_t>(P.phase[i])];
     const auto nFluidPhases = std::count_if(nFluidOf.begin(), nFluidOf.end(), [](std::size_t c) { return c > 0; });
-    const bool dynamicWalls = boundary_->wallsIntegrateDensity();
+    const bool dynamicWalls = models_.boundary->wallsIntegrateDensity();
     for (const auto& ph : d_.phases.phases()) laminar_ = laminar_ || ph.nu > 0.0;
     if (nFluidPhases > 1)
         for (std::size_t k = 0; k < nFluidOf.size(); ++k)
@@ -205,27 +183,23 @@ void SphSolver::preSolve()
 
 void SphSolver::boundaryPressure()
 {
-    boundary_->updateWalls(d_);
+    models_.boundary->updateWalls(d_);
     if (interfaceModulus_ > 0.0) updateWallPhaseStates(d_);   // fluid of more than one phase
 }
 
 void SphSolver::forces()
 {
-    const bool xsph = d_.schemes.xsphEpsilon > 0.0;
-    const bool dyn = boundary_->wallsIntegrateDensity();
-    const bool sw = d_.schemes.viscositySwitch && d_.schemes.alpha > 0.0;
-    const bool diff = d_.schemes.densityDiffusion;
-    const bool multi = interfaceModulus_ > 0.0;   // fluid of more than one phase
-    withKernel(d_.schemes.kernel, d_.schemes.h, [&](const auto& K) {
-        using Kt = std::decay_t<decltype(K)>;
-        // the model choices become template arguments: no branch on a model
-        // choice in the pair loop (128 instantiations per kernel)
-        withBools(xsph, dyn, sw, diff, multi, laminar_, bodies_.active(),
-                  [&](auto X, auto D, auto S, auto Df, auto M, auto L, auto Bd) {
-            computeRates<Kt, decltype(X)::value, decltype(D)::value, decltype(S)::value, decltype(Df)::value,
-                         decltype(M)::value, decltype(L)::value, decltype(Bd)::value>(d_, K);
-        });
-    });
+    PairTermSelection terms;
+    terms.wallPhaseStates = interfaceModulus_ > 0.0;   // fluid of more than one phase
+    terms.wallContinuity = models_.boundary->wallsIntegrateDensity();
+    terms.laminar = laminar_;
+    terms.rigidBodies = bodies_.active();
+    terms.viscosity = &models_.viscosity;
+    terms.diffusion = models_.diffusion.get();
+    terms.xsphEpsilon = models_.xsphEpsilon;
+    // without the switch every particle has k = 1 (the constant-coefficient viscosity)
+    if (!models_.viscosity.switched()) std::fill(d_.k.begin(), d_.k.end(), 1.0);
+    withKernel(d_.schemes.kernel, d_.schemes.h, [&](const auto& K) { computePairRates(d_, K, terms); });
     d_.p.k.swap(d_.k);   // k^{n+1} for the next step (lagged switch)
 
     // what the walls give the fluid at level n (serial: the same sum at any
@@ -250,13 +224,13 @@ void SphSolver::integrate(double dt)
 {
     auto& P = d_.p;
     const double dtAvg = 0.5 * (d_.info.dt + dt);
-    const bool dyn = boundary_->wallsIntegrateDensity();
-    const bool xsph = d_.schemes.xsphEpsilon > 0.0;
+    const bool dyn = models_.boundary->wallsIntegrateDensity();
+    const bool xsph = models_.xsphEpsilon > 0.0;
     const double xmin = d_.cells.xmin(), xmax = d_.cells.xmax();
     const double ymin = d_.cells.ymin(), ymax = d_.cells.ymax();
     const auto& phases = d_.phases.phases();
     const std::size_t n = P.size();
-    const SpongeLayers& sponge = d_.schemes.sponge;
+    const SpongeLayers& sponge = models_.sponge;
     const bool damp = sponge.active();
     #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n; ++i)
@@ -283,7 +257,7 @@ void SphSolver::integrate(double dt)
     }
     motion_.advance(d_, d_.info.time, dt);   // walls to t + dt
     bodies_.advance(d_, d_.info.time, dt, dtAvg);
-    guard_.apply(d_);
+    models_.guard.apply(d_);
 
     int failed = 0;
     #pragma omp parallel for schedule(static) reduction(max : failed)
@@ -334,15 +308,11 @@ void SphSolver::integrate(double dt)
 
 void SphSolver::postSolve()
 {
-    if (d_.schemes.reinit == ReinitType::MLS && d_.info.step % d_.schemes.reinitInterval == 0)
-    {
-        withKernel(d_.schemes.kernel, d_.schemes.h, [&](const auto& K) {
-            // cell lists refer to the positions of level n; the particles have
-            // moved by at most ~0.3 h since, so rebuild for an exact support.
-            sortParticlesByCell(d_);
-            mlsReinitialise(d_, K, reinitBuf_);
-        });
-    }
+    if (!models_.reinit->due(d_.info.step)) return;
+    // cell lists refer to the positions of level n; the particles have
+    // moved by at most ~0.3 h since, so rebuild for an exact support.
+    sortParticlesByCell(d_);
+    models_.reinit->apply(d_);
 }
 
 } // namespace sph

@@ -34,12 +34,11 @@
 \*---------------------------------------------------------------------------*/
 #pragma once
 
-#include "BoundaryTreatment.H"
 #include "Error.H"
 #include "PrescribedMotion.H"
 #include "RigidBodies.H"
 #include "SolverData.H"
-#include "WallPenetrationGuard.H"
+#include "SphModels.H"
 
 #include <cstdint>
 #include <filesystem>
@@ -59,11 +58,10 @@ struct DivergenceError : FatalError
 class SphSolver
 {
     SolverData d_;
-    std::unique_ptr<BoundaryTreatment> boundary_;
-    WallPenetrationGuard guard_;
+    SphModels models_;   //!< the models of system/sphSchemes
+    // motion of walls and bodies (constant/motionProperties)
     PrescribedMotion motion_;
     RigidBodies bodies_;
-    std::vector<double> reinitBuf_;
     double densityMin_ = 0.5, densityMax_ = 2.0;   //!< sane range of rho/rho0
     //- Two-phase interface stiffness: max gamma_k B_k over the phases that
     //  have particles (and the walls' phase for dynamic walls), when a case
@@ -116,8 +114,9 @@ public:
     const StateInfo& info() const { return d_.info; }
     double time() const { return d_.info.time; }
     std::int64_t timeIndex() const { return d_.info.step; }
-    const BoundaryTreatment& boundary() const { return *boundary_; }
-    const WallPenetrationGuard& wallGuard() const { return guard_; }
+    const SphModels& models() const { return models_; }
+    const BoundaryTreatment& boundary() const { return *models_.boundary; }
+    const WallPenetrationGuard& wallGuard() const { return models_.guard; }
     std::size_t nFluid() const { return d_.nFluid; }
 };
 

@@ -11,6 +11,13 @@
   expansion, k -> 0 in shear, so the viscosity acts on shocks and splashes
   but not on the sloshing shear layers.
 
+  Resolved ambiguity (lag): k^n comes from the velocity gradient of level
+  n-1, summed in the previous step's pair loop. A separate gradient pass
+  before the rates cost 27 % of the instructions of a step (callgrind, Zhou
+  case at dx = 0.004); in one step (CFL-limited by the sound speed) the
+  velocity field changes by a fraction |u| dt / h < 1 % of its variation
+  over a kernel, and so does k.
+
   Resolved ambiguity: the paper (and Colagrossi & Landrini 2003) do not say
   which k a wall particle has; walls get k = 1 (full viscosity in the pair
   with a fluid particle approaching the wall), which is what the constant-
@@ -21,6 +28,7 @@
 \*---------------------------------------------------------------------------*/
 #pragma once
 
+#include "PairLoop.H"
 
 #include <cmath>
 
@@ -28,8 +36,7 @@ namespace sph
 {
 
 //- k from the velocity gradient L (components xx, xy, yx, yy) and the floor
-//  1e-4 c_a / h. The gradient itself is accumulated in the pair loop of
-//  WcsphForces_ColagrossiLandrini2003.H (one pass for rates and switch).
+//  1e-4 c_a / h
 inline double viscositySwitch(double Lxx, double Lxy, double Lyx, double Lyy, double floor)
 {
     const double div = std::abs(Lxx + Lyy);
@@ -37,5 +44,30 @@ inline double viscositySwitch(double Lxx, double Lxy, double Lyx, double Lyy, do
     const double SS = Lxx * Lxx + Lyy * Lyy + 2.0 * Sxy * Sxy;
     return div / (div + std::sqrt(SS) + floor);
 }
+
+//- The pair term: L_a summed with the rates, k_a^{n+1} written to
+//  SolverData::k (the solver makes it the particles' k after the loop)
+struct ViscositySwitch
+{
+    static constexpr bool onWalls = false;
+    struct Local { double xx = 0.0, xy = 0.0, yx = 0.0, yy = 0.0; };
+
+    double floorC;
+    double* kNext;
+
+    ViscositySwitch(SolverData& d, double h) : floorC(1e-4 / h), kNext(d.k.data()) {}
+
+    SPH_PAIR_INLINE void pair(const PairParticle&, const Pair& q, Local& l, SharedSums&) const
+    {
+        const double vF = q.mb / q.rb * q.F;   // L += V_b (u_b - u_a) (x) F r_ab
+        l.xx -= q.uabx * vF * q.rx; l.xy -= q.uabx * vF * q.ry;
+        l.yx -= q.uaby * vF * q.rx; l.yy -= q.uaby * vF * q.ry;
+    }
+    SPH_PAIR_INLINE void fluid(const PairParticle& a, const Local& l) const
+    {
+        kNext[a.i] = viscositySwitch(l.xx, l.xy, l.yx, l.yy, floorC * a.c);
+    }
+    SPH_PAIR_INLINE void wall(const PairParticle& a, const Local&) const { kNext[a.i] = 1.0; }
+};
 
 } // namespace sph

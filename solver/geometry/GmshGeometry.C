@@ -1,5 +1,7 @@
 #include "GmshGeometry.H"
 
+#include "DidYouMean.H"
+
 #include "Error.H"
 
 #include <gmsh.h>
@@ -172,41 +174,6 @@ std::vector<std::vector<std::size_t>> chainEdges(const std::vector<Edge>& edges,
     return chains;
 }
 
-//- Levenshtein distance (for "did you mean" hints)
-std::size_t editDistance(const std::string& a, const std::string& b)
-{
-    std::vector<std::size_t> row(b.size() + 1);
-    for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
-    for (std::size_t i = 1; i <= a.size(); ++i)
-    {
-        std::size_t diag = row[0];
-        row[0] = i;
-        for (std::size_t j = 1; j <= b.size(); ++j)
-        {
-            const std::size_t up = row[j];
-            row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] == b[j - 1] ? 0 : 1)});
-            diag = up;
-        }
-    }
-    return row[b.size()];
-}
-
-//- "; did you mean 'x'?" for the closest of names, if it is close
-std::string didYouMean(const std::string& name, const std::vector<std::string>& names)
-{
-    std::string best;
-    std::size_t bestD = std::max<std::size_t>(1, name.size() / 3) + 1;   // accept d <= max(1, n/3)
-    for (const auto& n : names)
-    {
-        const std::size_t d = editDistance(name, n);
-        if (d < bestD)
-        {
-            bestD = d;
-            best = n;
-        }
-    }
-    return best.empty() ? std::string() : "; did you mean '" + best + "'?";
-}
 
 } // namespace
 

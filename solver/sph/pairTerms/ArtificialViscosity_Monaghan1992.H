@@ -1,0 +1,76 @@
+/*---------------------------------------------------------------------------*\
+  twoPhaseSph: ArtificialViscosity_Monaghan1992
+
+  The artificial viscosity of Gong et al. (2016), eqs. (7)-(8), with the
+  switch k of eq. (9) (ViscositySwitch_ColagrossiLandrini2003.H):
+
+      Pi_ab = -alpha cbar_ab mu_ab / rhobar_ab         if u_ab . r_ab < 0
+      mu_ab = h (k_a + k_b)/2 u_ab . r_ab / (r_ab^2 + eta^2)
+
+  with the pair means cbar and rhobar (of b as a sees it: a wall in a's phase
+  with two phases). It leaves Pi_ab in the pair for the pressure gradient,
+  which adds m_b Pi_ab grad_a W_ab to the momentum equation (10).
+
+  Resolved ambiguity: eta^2 = eta h^2 with eta = 0.01 (Monaghan's usual
+  choice; the paper does not give it). alpha = 0 switches the term off.
+
+  Reference: J.J. Monaghan (1992), Annu. Rev. Astron. Astrophys. 30, 543-574;
+  K. Gong et al. (2016), J. Fluids Struct. 65, 155-179, eqs. (7)-(9).
+\*---------------------------------------------------------------------------*/
+#pragma once
+
+#include "PairLoop.H"
+
+namespace sph
+{
+
+struct ArtificialViscosity
+{
+    //- `artificialViscosity` of system/sphSchemes (its defaults here only)
+    struct Coefficients
+    {
+        double alpha = 0.01;        //!< the paper's sloshing value; 0.03 dam break, 0.1 wedge
+        bool useSwitch = true;      //!< k of eq. (9); off: k = 1 (constant coefficient)
+        double eta = 0.01;          //!< eta^2 = eta h^2 (also the laminar term's)
+
+        static Coefficients read(const Dictionary& sphSchemes);
+        //- Whether the switch's velocity gradient is summed
+        bool switched() const { return useSwitch && alpha > 0.0; }
+    };
+
+    static constexpr bool onWalls = false;
+    struct Local {};
+
+    double h, eta2, alpha;
+    const double* k;
+
+    ArtificialViscosity(const SolverData& d, double hh, const Coefficients& c)
+    :   h(hh), eta2(c.eta * hh * hh), alpha(c.alpha), k(d.p.k.data())
+    {}
+
+    SPH_PAIR_INLINE void pair(const PairParticle& a, Pair& q, Local&, SharedSums&) const
+    {
+        if (q.urdot < 0.0)
+        {
+            const double mu = h * 0.5 * (a.k + k[q.b]) * q.urdot / (q.r2 + eta2);
+            q.pi = -alpha * 0.5 * (a.c + q.cb) * mu / (0.5 * (a.rho + q.rb));
+        }
+    }
+    SPH_PAIR_INLINE void fluid(const PairParticle&, const Local&) const {}
+    SPH_PAIR_INLINE void wall(const PairParticle&, const Local&) const {}
+};
+
+inline ArtificialViscosity::Coefficients ArtificialViscosity::Coefficients::read(const Dictionary& sphSchemes)
+{
+    Coefficients c;
+    if (const Dictionary* av = sphSchemes.findDict("artificialViscosity"))
+    {
+        av->checkKeys({"alpha", "switch", "eta"});
+        c.alpha = av->getOrDefaultInRange<double>("alpha", c.alpha, 0.0, 10.0);
+        c.useSwitch = av->getOrDefault<bool>("switch", c.useSwitch);
+        c.eta = av->getOrDefaultInRange<double>("eta", c.eta, 1e-12, 1.0);
+    }
+    return c;
+}
+
+} // namespace sph

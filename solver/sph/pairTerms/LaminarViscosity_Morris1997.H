@@ -1,0 +1,67 @@
+/*---------------------------------------------------------------------------*\
+  twoPhaseSph: LaminarViscosity_Morris1997
+
+  Laminar viscosity for phases with nu > 0 (constant/phaseProperties), the
+  SPH Laplacian of Morris, Fox & Zhu (1997):
+
+      du_a/dt += sum_b m_b (mu_a + mu_b)/(rho_a rho_b) r_ab . grad_a W_ab
+                 / (r_ab^2 + eta^2) u_ab
+
+  with mu = rho nu of each particle's phase; (mu_a + mu_b)/(rho_a rho_b) =
+  nu_a / rho_b + nu_b / rho_a. A wall or body particle takes the fluid
+  particle's nu: no slip at the wall's velocity. Symmetric in a and b, so
+  momentum is conserved; it gives nu grad^2 u on a regular lattice
+  (tests/unit/SolverTest.C). It leaves its coefficient in the pair (q.lam)
+  for the bodies' share and runs before the pressure gradient: the sums of
+  a_a take the laminar part first (the order of the fused loop it replaced).
+
+  Reference: J.P. Morris, P.J. Fox, Y. Zhu (1997), Modeling low Reynolds
+  number incompressible flows using SPH, J. Comput. Phys. 136, 214-226.
+\*---------------------------------------------------------------------------*/
+#pragma once
+
+#include "PairLoop.H"
+
+#include <vector>
+
+namespace sph
+{
+
+struct LaminarViscosity
+{
+    static constexpr bool onWalls = false;
+    struct Local { double nua = 0.0; };
+
+    double eta2;
+    const std::vector<Phase>* phases;
+    const std::int32_t* phase;
+    const std::uint8_t* kind;
+    const double* u;
+    const double* v;
+
+    //- eta: the artificial viscosity's regularisation, eta^2 = eta h^2
+    LaminarViscosity(const SolverData& d, double h, double eta)
+    :   eta2(eta * h * h), phases(&d.phases.phases()), phase(d.p.phase.data()),
+        kind(d.p.kind.data()), u(d.un.data()), v(d.vn.data())
+    {}
+
+    SPH_PAIR_INLINE Local start(const PairParticle& a) const { return {(*phases)[a.phase].nu}; }
+
+    SPH_PAIR_INLINE void pair(const PairParticle& a, Pair& q, Local& l, SharedSums& s) const
+    {
+        const double nub = kind[q.b] == 0 ? (*phases)[phase[q.b]].nu : l.nua;
+        q.lam = q.mb * (l.nua / q.rb + nub / a.rho) * q.F * q.r2 / (q.r2 + eta2);
+        s.ax += q.lam * q.uabx;
+        s.ay += q.lam * q.uaby;
+        if (q.wall)
+        {
+            s.wx += q.lam * q.uabx;
+            s.wy += q.lam * q.uaby;
+            s.wp += q.lam * (q.uabx * u[q.b] + q.uaby * v[q.b]);
+        }
+    }
+    SPH_PAIR_INLINE void fluid(const PairParticle&, const Local&) const {}
+    SPH_PAIR_INLINE void wall(const PairParticle&, const Local&) const {}
+};
+
+} // namespace sph

@@ -1,0 +1,47 @@
+/*---------------------------------------------------------------------------*\
+  twoPhaseSph: PairRates
+
+  Which pair terms a run sums (PairLoop.H), and the one call that sums them.
+  The selection is the configuration: a model chosen in system/sphSchemes or
+  implied by the case (walls that follow continuity, fluid of several
+  phases, a phase with nu > 0, rigid bodies) selects its term, and each
+  selected list of terms is compiled as its own fused loop. Terms that are
+  always present: continuity (either form), artificial viscosity, pressure
+  gradient. Optional: two-phase walls, laminar viscosity, rigid-body loads,
+  viscosity switch, density diffusion, XSPH: 2^7 = 128 lists per kernel,
+  each kernel in its own translation unit (PairRates_<kernel>.C).
+\*---------------------------------------------------------------------------*/
+#pragma once
+
+#include "ArtificialViscosity_Monaghan1992.H"
+#include "CubicSpline_Monaghan1992.H"
+#include "DensityDiffusion_MolteniColagrossi2009.H"
+#include "SolverData.H"
+#include "WendlandC2_Wendland1995.H"
+
+namespace sph
+{
+
+//- The selected pair terms of a step, with the coefficients of those that
+//  have any (owned by the solver)
+struct PairTermSelection
+{
+    bool wallPhaseStates = false;   //!< fluid of more than one phase (WallPhaseStatesTerm)
+    bool wallContinuity = false;    //!< walls follow continuity (dynamic boundary)
+    bool laminar = false;           //!< a phase has nu > 0
+    bool rigidBodies = false;       //!< the case has rigid bodies
+    //- artificial viscosity (always), its switch if viscosity->switched()
+    const ArtificialViscosity::Coefficients* viscosity = nullptr;
+    const DensityDiffusion::Coefficients* diffusion = nullptr;   //!< null: none
+    double xsphEpsilon = 0.0;       //!< 0: no XSPH
+};
+
+//- drho, the accelerations and their wall and body shares, XSPH and the
+//  next switch k of every particle at level n
+template<class Kernel>
+void computePairRates(SolverData& d, const Kernel& K, const PairTermSelection& s);
+
+extern template void computePairRates<CubicSpline>(SolverData&, const CubicSpline&, const PairTermSelection&);
+extern template void computePairRates<WendlandC2>(SolverData&, const WendlandC2&, const PairTermSelection&);
+
+} // namespace sph

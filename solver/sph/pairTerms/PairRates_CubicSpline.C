@@ -1,0 +1,8 @@
+// computePairRates for the CubicSpline kernel (one translation unit per kernel:
+// the 128 term lists of each compile in parallel)
+#include "PairRatesImpl.H"
+
+namespace sph
+{
+template void computePairRates<CubicSpline>(SolverData&, const CubicSpline&, const PairTermSelection&);
+}

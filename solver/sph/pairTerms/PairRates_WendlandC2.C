@@ -1,0 +1,8 @@
+// computePairRates for the WendlandC2 kernel (one translation unit per kernel:
+// the 128 term lists of each compile in parallel)
+#include "PairRatesImpl.H"
+
+namespace sph
+{
+template void computePairRates<WendlandC2>(SolverData&, const WendlandC2&, const PairTermSelection&);
+}

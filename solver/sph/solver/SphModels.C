@@ -1,0 +1,21 @@
+#include "SphModels.H"
+
+#include "Xsph_Monaghan1994.H"
+
+namespace sph
+{
+
+SphModels SphModels::read(const Dictionary& sphSchemes)
+{
+    SphModels m;
+    m.boundary = BoundaryTreatment::New(sphSchemes);
+    m.guard = WallPenetrationGuard(sphSchemes);
+    m.reinit = DensityReinitialisation::New(sphSchemes);
+    m.viscosity = ArtificialViscosity::Coefficients::read(sphSchemes);
+    m.diffusion = DensityDiffusion::New(sphSchemes);
+    m.xsphEpsilon = readXsphEpsilon(sphSchemes);
+    if (const Dictionary* sp = sphSchemes.findDict("sponge")) m.sponge = SpongeLayers::fromDictionary(*sp);
+    return m;
+}
+
+} // namespace sph

@@ -1,0 +1,38 @@
+/*---------------------------------------------------------------------------*\
+  twoPhaseSph: SphModels
+
+  The models of system/sphSchemes, each built by its own reader from its own
+  sub-dictionary (SphSchemes.H lists them). Reading them all checks the
+  whole file: an unknown type or key is an error naming file, line and key
+  before anything runs. The solver owns one; tests and the annotated-
+  dictionary check build one from a dictionary.
+\*---------------------------------------------------------------------------*/
+#pragma once
+
+#include "ArtificialViscosity_Monaghan1992.H"
+#include "BoundaryTreatment.H"
+#include "DensityDiffusion_MolteniColagrossi2009.H"
+#include "DensityReinitialisation.H"
+#include "SpongeLayers.H"
+#include "WallPenetrationGuard.H"
+
+#include <memory>
+
+namespace sph
+{
+
+struct SphModels
+{
+    std::unique_ptr<BoundaryTreatment> boundary;
+    WallPenetrationGuard guard;
+    std::unique_ptr<DensityReinitialisation> reinit;
+    ArtificialViscosity::Coefficients viscosity;
+    std::unique_ptr<DensityDiffusion::Coefficients> diffusion;   //!< null: none
+    double xsphEpsilon = 0.0;                                    //!< 0: no XSPH
+    SpongeLayers sponge;
+
+    //- Every model of the sphSchemes dictionary (an empty one: the defaults)
+    static SphModels read(const Dictionary& sphSchemes);
+};
+
+} // namespace sph
