@@ -38,7 +38,7 @@ KeptParticles keepParticles(const std::filesystem::path& stateFile, bool fluid, 
     if (kept.particles.size() == 0) return kept;
     Info << "Keeping " << kept.particles.size() << (fluid ? " fluid" : " wall/body") << " particles of "
          << stateFile.string() << '\n';
-    if (std::abs(kept.info.dx - dx) > 1e-9 * dx)
+    if (!sameParticleSpacing(kept.info.dx, dx))
     {
         std::ostringstream os;
         if (fluid)

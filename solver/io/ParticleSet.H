@@ -30,6 +30,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cmath>
 #include <cstdint>
 #include <functional>
 #include <string>
@@ -40,6 +41,10 @@ namespace sph
 {
 
 enum class ParticleKind : std::uint8_t { fluid = 0, wall = 1, body = 2 };
+
+//- Whether a kind (ParticleSet::kind) is fluid: for the hot loops that read
+//  the kind array through a pointer
+constexpr bool isFluidKind(std::uint8_t k) { return k == static_cast<std::uint8_t>(ParticleKind::fluid); }
 
 struct ParticleSet
 {
@@ -105,7 +110,7 @@ struct ParticleSet
         });
     }
 
-    bool isFluid(std::size_t i) const { return kind[i] == static_cast<std::uint8_t>(ParticleKind::fluid); }
+    bool isFluid(std::size_t i) const { return isFluidKind(kind[i]); }
 };
 
 //- What a restart needs of a rigid body driven by the fluid (RigidBodies.H):
@@ -120,6 +125,16 @@ struct BodyRestart
 };
 
 //- Scalar state that goes with the particles in a state file
+//- Whether a state's particle spacing is the case's: the one check of the
+//  solver (a mismatch is an error: the masses and the walls' layers were made
+//  for the other spacing), probeParticles and the seeding utilities (a
+//  warning: they sample or rebuild with the case's). Relative tolerance 1e-9:
+//  a spacing written and read back as text.
+inline bool sameParticleSpacing(double stateDx, double caseDx)
+{
+    return !(std::abs(stateDx - caseDx) > 1e-9 * caseDx);
+}
+
 struct StateInfo
 {
     double time = 0.0;        //!< simulated time of level n [s]

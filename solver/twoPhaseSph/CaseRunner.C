@@ -5,6 +5,7 @@
 #include "Log.H"
 #include "SphSolver.H"
 #include "StateFile.H"
+#include "TimeControl.H"
 #include "TimeDirs.H"
 #include "VtkWriter.H"
 
@@ -55,7 +56,7 @@ public:
     {
         const auto& P = s.particles();
         fluidIdx_.clear(); wallIdx_.clear();
-        for (std::size_t i = 0; i < P.size(); ++i) (P.kind[i] == 0 ? fluidIdx_ : wallIdx_).push_back(i);
+        for (std::size_t i = 0; i < P.size(); ++i) (P.isFluid(i) ? fluidIdx_ : wallIdx_).push_back(i);
         fluidVtk_.write(s.time(), s.timeIndex(), P, fluidIdx_);
         if (!wallIdx_.empty()) wallVtk_.write(s.time(), s.timeIndex(), P, wallIdx_);
     }
@@ -78,6 +79,131 @@ public:
     }
 };
 
+//- The time directory a run starts from (startFrom, startTime)
+std::filesystem::path startDirectory(const std::filesystem::path& caseDir, const ControlDict& ctrl)
+{
+    if (ctrl.startFromLatest)
+    {
+        const auto times = listTimeDirs(caseDir);
+        for (auto it = times.rbegin(); it != times.rend(); ++it)
+            if (std::filesystem::exists(it->path / "particles.h5")) return it->path;
+        throw FatalError((caseDir / "system/controlDict").string()
+                         + ": startFrom latestTime: no time directory with particles.h5 in " + caseDir.string()
+                         + "; run seedParticles and makeBoundaryParticles first");
+    }
+    const std::filesystem::path startDir = caseDir / timeName(ctrl.startTime);
+    if (!std::filesystem::exists(startDir / "particles.h5"))
+        throw FatalError("cannot find " + (startDir / "particles.h5").string()
+                         + " (startTime " + timeName(ctrl.startTime) + " in system/controlDict);"
+                           " run seedParticles and makeBoundaryParticles first");
+    return startDir;
+}
+
+//- The case's set-up, as the log's header
+void logSetup(const SphSolver& solver)
+{
+    const auto& d = solver.data();
+    const SphModels& m = solver.models();
+    Info << "Particles: " << d.nFluid << " fluid, " << d.nWall << " wall/body\n"
+         << "Schemes:   kernel " << kernelNames()[static_cast<int>(d.schemes.kernel)]
+         << ", dx " << d.schemes.dx << ", h " << d.schemes.h
+         << ", boundary " << m.boundary->name()
+         << ", alpha " << m.viscosity.alpha << (m.viscosity.useSwitch ? " (switch)" : " (constant)")
+         << ", XSPH " << m.xsphEpsilon
+         << ", density diffusion " << (m.diffusion ? DensityDiffusion::Coefficients::typeName : "none")
+         << ", reinit " << m.reinit->describe()
+         << "\nPhases:   ";
+    for (const auto& ph : d.phases.phases())
+        Info << " " << ph.name << " (rho0 " << ph.rho0 << ", gamma " << ph.gamma << ", B " << ph.B
+             << ", c0 " << ph.c0 << ")";
+    Info << ", background pressure " << d.phases.backgroundPressure() << "\n"
+         << "Motion:    " << (solver.motion().active() ? "prescribed (constant/motionProperties)" : "none") << "\n";
+    for (std::size_t j = 0; j < solver.bodies().size(); ++j)
+    {
+        const auto& b = solver.bodies().body(j);
+        Info << "Body:      " << b.name;
+        if (b.prescribed) Info << " (prescribed motion)";
+        else
+        {
+            Info << " (free:" << (b.freeX ? " x" : "") << (b.freeY ? " y" : "") << (b.freeRotation ? " rotation" : "")
+                 << (b.freeX || b.freeY || b.freeRotation ? "" : " none, held") << "; mass " << b.mass
+                 << " kg/m, moment of inertia " << b.inertia << " kg m)";
+        }
+        Info << "\n";
+    }
+    Info << "Threads:   " << omp_get_max_threads() << "\n\n";
+}
+
+//- The run's progress on stderr: a line per write, a progress line (in
+//  place on a terminal, every 10 s in a log file), the summary
+class Progress
+{
+    const SphSolver& solver_;
+    const double endTime_, t0_, n_;
+    const std::int64_t step0_;
+    const bool tty_;
+    const Clock::time_point wall0_;
+    Clock::time_point lastReport_, lastWriteWall_;
+    std::int64_t lastWriteStep_;
+
+public:
+    Progress(const SphSolver& s, double endTime)
+    :   solver_(s), endTime_(endTime), t0_(s.time()), n_(static_cast<double>(s.particles().size())),
+        step0_(s.timeIndex()), tty_(isatty(fileno(stderr))), wall0_(Clock::now()),
+        lastReport_(wall0_), lastWriteWall_(wall0_), lastWriteStep_(step0_)
+    {}
+
+    void written()
+    {
+        const auto now = Clock::now();
+        const double w = std::chrono::duration<double>(now - lastWriteWall_).count();
+        const double pss = w > 0 ? n_ * static_cast<double>(solver_.timeIndex() - lastWriteStep_) / w : 0.0;
+        if (tty_) Info << "\r\033[K";
+        Info << "Write time " << timeName(solver_.time()) << ": step " << solver_.timeIndex()
+             << ", dt " << std::setprecision(4) << solver_.info().dt << std::setprecision(6)
+             << ", " << std::scientific << std::setprecision(3) << pss << std::defaultfloat
+             << std::setprecision(6) << " particle-steps/s\n";
+        lastWriteWall_ = now;
+        lastWriteStep_ = solver_.timeIndex();
+    }
+
+    void stepped()
+    {
+        const auto now = Clock::now();
+        if (std::chrono::duration<double>(now - lastReport_).count() <= (tty_ ? 1.0 : 10.0)) return;
+        lastReport_ = now;
+        const double w = std::chrono::duration<double>(now - wall0_).count();
+        const double steps = static_cast<double>(solver_.timeIndex() - step0_);
+        const double simRate = (solver_.time() - t0_) / w;
+        const double eta = simRate > 0 ? (endTime_ - solver_.time()) / simRate : -1;
+        std::ostringstream os;
+        const double frac = (solver_.time() - t0_) / std::max(endTime_ - t0_, 1e-300);
+        const int bars = static_cast<int>(20 * std::clamp(frac, 0.0, 1.0));
+        os << "[" << std::string(bars, '#') << std::string(20 - bars, '.') << "] "
+           << "t = " << std::setprecision(5) << solver_.time() << " s, step " << solver_.timeIndex()
+           << ", dt " << std::setprecision(3) << solver_.info().dt
+           << ", " << std::scientific << std::setprecision(3) << n_ * steps / w << std::defaultfloat
+           << " particle-steps/s, ETA " << formatDuration(eta);
+        if (tty_) Info << "\r\033[K" << os.str() << std::flush;
+        else Info << os.str() << "\n";
+    }
+
+    void summary() const
+    {
+        const double wall = std::chrono::duration<double>(Clock::now() - wall0_).count();
+        const double steps = static_cast<double>(solver_.timeIndex() - step0_);
+        if (tty_) Info << "\r\033[K";
+        Info << "\nRun summary: " << static_cast<long>(n_) << " particles, " << static_cast<long>(steps)
+             << " steps, " << std::setprecision(4) << wall << " s wall, " << std::scientific << std::setprecision(3)
+             << (wall > 0 ? n_ * steps / wall : 0.0) << std::defaultfloat << " particle-steps/s, "
+             << std::setprecision(4) << (solver_.time() > t0_ ? wall / (solver_.time() - t0_) : 0.0)
+             << " wall s per simulated s, " << omp_get_max_threads() << " thread(s)\n";
+        if (solver_.wallGuard().active())
+            Info << "Wall penetration guard: " << solver_.wallGuard().corrections()
+                 << " particle corrections (minWallDistance " << solver_.wallGuard().minWallDistance() << " dx)\n";
+    }
+};
+
 } // namespace
 
 int runCase(const ArgList& args)
@@ -87,28 +213,7 @@ int runCase(const ArgList& args)
     printBanner(args.executable(), args);
 
     const ControlDict ctrl = ControlDict::read(caseDir);
-
-    // start time directory
-    std::filesystem::path startDir;
-    if (ctrl.startFromLatest)
-    {
-        const auto times = listTimeDirs(caseDir);
-        for (auto it = times.rbegin(); it != times.rend(); ++it)
-            if (std::filesystem::exists(it->path / "particles.h5")) { startDir = it->path; break; }
-        if (startDir.empty())
-            throw FatalError((caseDir / "system/controlDict").string()
-                             + ": startFrom latestTime: no time directory with particles.h5 in " + caseDir.string()
-                             + "; run seedParticles and makeBoundaryParticles first");
-    }
-    else
-    {
-        startDir = caseDir / timeName(ctrl.startTime);
-        if (!std::filesystem::exists(startDir / "particles.h5"))
-            throw FatalError("cannot find " + (startDir / "particles.h5").string()
-                             + " (startTime " + timeName(ctrl.startTime) + " in system/controlDict);"
-                               " run seedParticles and makeBoundaryParticles first");
-    }
-
+    const std::filesystem::path startDir = startDirectory(caseDir, ctrl);
     ParticleSet particles;
     StateInfo info;
     readState(startDir / "particles.h5", particles, info);
@@ -116,38 +221,7 @@ int runCase(const ArgList& args)
          << " particles, time " << info.time << ", step " << info.step << "\n";
 
     SphSolver solver = SphSolver::fromCase(caseDir, std::move(particles), std::move(info));
-    {
-        const auto& d = solver.data();
-        Info << "Particles: " << d.nFluid << " fluid, " << d.nWall << " wall/body\n"
-             << "Schemes:   kernel " << kernelNames()[static_cast<int>(d.schemes.kernel)]
-             << ", dx " << d.schemes.dx << ", h " << d.schemes.h
-             << ", boundary " << solver.boundary().name()
-             << ", alpha " << solver.models().viscosity.alpha << (solver.models().viscosity.useSwitch ? " (switch)" : " (constant)")
-             << ", XSPH " << solver.models().xsphEpsilon
-             << ", density diffusion " << (solver.models().diffusion ? DensityDiffusion::Coefficients::typeName : "none")
-             << ", reinit " << solver.models().reinit->describe()
-             << "\nPhases:   ";
-        for (const auto& ph : d.phases.phases())
-            Info << " " << ph.name << " (rho0 " << ph.rho0 << ", gamma " << ph.gamma << ", B " << ph.B
-                 << ", c0 " << ph.c0 << ")";
-        Info << ", background pressure " << d.phases.backgroundPressure() << "\n"
-             << "Motion:    " << (solver.motion().active() ? "prescribed (constant/motionProperties)" : "none") << "\n";
-        for (std::size_t j = 0; j < solver.bodies().size(); ++j)
-        {
-            const auto& b = solver.bodies().body(j);
-            Info << "Body:      " << b.name;
-            if (b.prescribed) Info << " (prescribed motion)";
-            else
-            {
-                Info << " (free:" << (b.freeX ? " x" : "") << (b.freeY ? " y" : "") << (b.freeRotation ? " rotation" : "")
-                     << (b.freeX || b.freeY || b.freeRotation ? "" : " none, held") << "; mass " << b.mass
-                     << " kg/m, moment of inertia " << b.inertia << " kg m)";
-            }
-            Info << "\n";
-        }
-        Info
-             << "Threads:   " << omp_get_max_threads() << "\n\n";
-    }
+    logSetup(solver);
 
     FunctionObjectList functions = FunctionObjectList::read(caseDir, solver.data(), solver.time());
     Writer writer(caseDir, ctrl);
@@ -155,37 +229,13 @@ int runCase(const ArgList& args)
     solver.prepareSampling();    // wall pressures of the start time for wall probes
     functions.execute(solver.data(), false);
 
-    const double t0 = solver.time();
-    const std::int64_t step0 = solver.timeIndex();
-    const double n = static_cast<double>(solver.particles().size());
-    const bool tty = isatty(fileno(stderr));
-    const auto wall0 = Clock::now();
-    auto lastReport = wall0;
-    auto lastWriteWall = wall0;
-    std::int64_t lastWriteStep = step0;
-
-    // write times are startTime + k writeInterval (OpenFOAM), also after a
-    // restart from a time off that grid, and the extra writeTimes
-    double tWrite = ctrl.nextWriteTime(t0);
-    const double eps = 1e-9 * std::max(1.0, ctrl.endTime);
-
+    TimeControl time(ctrl, solver.time(), solver.timeIndex());
+    Progress progress(solver, ctrl.endTime);
     Info << "Starting time loop\n";
-    while (solver.time() < ctrl.endTime - eps)
+    while (time.running(solver.time()))
     {
-        double dt = ctrl.adjustTimeStep
-                  ? std::min(solver.maxDeltaT(ctrl.maxCo), ctrl.maxDeltaT)
-                  : ctrl.deltaT;
-        if (solver.timeIndex() == 0 && ctrl.adjustTimeStep) dt = std::min(dt, ctrl.deltaT);
-        // hit write times and the end time exactly (spread the remainder over steps)
-        double target = ctrl.endTime;
-        if (ctrl.writeControl == WriteControl::adjustableRunTime) target = std::min(target, tWrite);
-        if (ctrl.adjustTimeStep || ctrl.writeControl == WriteControl::adjustableRunTime || target == ctrl.endTime)
-        {
-            const double remaining = target - solver.time();
-            if (remaining < dt * (1.0 + 1e-9)) dt = remaining;
-            else if (ctrl.adjustTimeStep && remaining < 2.0 * dt) dt = 0.5 * remaining;
-        }
-
+        const double dt = time.deltaT(solver.time(), solver.timeIndex(),
+                                      [&](double maxCo) { return solver.maxDeltaT(maxCo); });
         solver.preSolve();
         solver.boundaryPressure();
         solver.forces();
@@ -193,64 +243,17 @@ int runCase(const ArgList& args)
         solver.postSolve();
         functions.execute(solver.data(), false);
 
-        bool doWrite = false;
-        if (ctrl.writeControl == WriteControl::timeStep)
-            doWrite = (solver.timeIndex() - step0) % static_cast<std::int64_t>(ctrl.writeInterval) == 0;
-        else if (solver.time() >= tWrite - eps)
-        {
-            doWrite = true;
-            tWrite = ctrl.nextWriteTime(solver.time());
-        }
-        const bool last = solver.time() >= ctrl.endTime - eps;
-        if (doWrite || last)
+        const bool doWrite = time.writeNow(solver.time(), solver.timeIndex());
+        if (doWrite || time.atEnd(solver.time()))
         {
             writer.write(solver, false);
             functions.write();
-            const auto now = Clock::now();
-            const double w = std::chrono::duration<double>(now - lastWriteWall).count();
-            const double pss = w > 0 ? n * static_cast<double>(solver.timeIndex() - lastWriteStep) / w : 0.0;
-            if (tty) Info << "\r\033[K";
-            Info << "Write time " << timeName(solver.time()) << ": step " << solver.timeIndex()
-                 << ", dt " << std::setprecision(4) << solver.info().dt << std::setprecision(6)
-                 << ", " << std::scientific << std::setprecision(3) << pss << std::defaultfloat
-                 << std::setprecision(6) << " particle-steps/s\n";
-            lastWriteWall = now;
-            lastWriteStep = solver.timeIndex();
+            progress.written();
         }
-
-        const auto now = Clock::now();
-        if (std::chrono::duration<double>(now - lastReport).count() > (tty ? 1.0 : 10.0))
-        {
-            lastReport = now;
-            const double w = std::chrono::duration<double>(now - wall0).count();
-            const double steps = static_cast<double>(solver.timeIndex() - step0);
-            const double simRate = (solver.time() - t0) / w;
-            const double eta = simRate > 0 ? (ctrl.endTime - solver.time()) / simRate : -1;
-            std::ostringstream os;
-            const double frac = (solver.time() - t0) / std::max(ctrl.endTime - t0, 1e-300);
-            const int bars = static_cast<int>(20 * std::clamp(frac, 0.0, 1.0));
-            os << "[" << std::string(bars, '#') << std::string(20 - bars, '.') << "] "
-               << "t = " << std::setprecision(5) << solver.time() << " s, step " << solver.timeIndex()
-               << ", dt " << std::setprecision(3) << solver.info().dt
-               << ", " << std::scientific << std::setprecision(3) << n * steps / w << std::defaultfloat
-               << " particle-steps/s, ETA " << formatDuration(eta);
-            if (tty) Info << "\r\033[K" << os.str() << std::flush;
-            else Info << os.str() << "\n";
-        }
+        progress.stepped();
     }
     functions.write();
-
-    const double wall = std::chrono::duration<double>(Clock::now() - wall0).count();
-    const double steps = static_cast<double>(solver.timeIndex() - step0);
-    if (tty) Info << "\r\033[K";
-    Info << "\nRun summary: " << static_cast<long>(n) << " particles, " << static_cast<long>(steps)
-         << " steps, " << std::setprecision(4) << wall << " s wall, " << std::scientific << std::setprecision(3)
-         << (wall > 0 ? n * steps / wall : 0.0) << std::defaultfloat << " particle-steps/s, "
-         << std::setprecision(4) << (solver.time() > t0 ? wall / (solver.time() - t0) : 0.0)
-         << " wall s per simulated s, " << omp_get_max_threads() << " thread(s)\n";
-    if (solver.wallGuard().active())
-        Info << "Wall penetration guard: " << solver.wallGuard().corrections()
-             << " particle corrections (minWallDistance " << solver.wallGuard().minWallDistance() << " dx)\n";
+    progress.summary();
     Info << "End\n";
     return 0;
 }

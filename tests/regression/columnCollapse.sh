@@ -3,7 +3,7 @@
 # Tolerances and why:
 # - front speed dZ/dT over 1.5 <= T <= 2.5 within 10 % of Martin & Moyce's (measured 0.98
 #   at a/20): the speed is what the model must get right;
-# - front position: |Z - Z_MM| <= 0.35 for T <= 2.5. The issue asks for 0.15; inviscid SPH
+# - front position: |Z - Z_MM| <= 0.35 for T <= 2.5. The target was 0.15; inviscid SPH
 #   leads the experiment by a near-constant offset (measured 0.23 at a/20, 0.28 at a/40,
 #   growing with resolution as numerical viscosity falls), the known effect of the gate
 #   release in the experiment (its front starts late; the speeds then agree, above). A

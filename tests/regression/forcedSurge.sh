@@ -1,5 +1,5 @@
 #!/bin/bash
-# Regression (issue 4): forced small-amplitude surge of the Faltinsen et al. (2000) tank
+# Regression: forced small-amplitude surge of the Faltinsen et al. (2000) tank
 # (tutorials/sloshing/faltinsen2000: L = 1.73 m, water 0.6 m deep, X = A cos(omega t),
 # T = 1.3 s, gauge 0.05 m from the left wall in the tank frame), dx = 0.02, 4 forcing
 # periods (5.2 s), with both boundary treatments, against the linear forced-surge solution
@@ -13,7 +13,7 @@
 #
 # Asserted, per boundary treatment:
 #   - the correlation of the gauge elevation (tank-frame y minus 0.6 m) with linear theory
-#     over t <= 4 T is above 0.9 (the issue's threshold); a forcing with the wrong sign
+#     over t <= 4 T is above 0.9 (the acceptance threshold); a forcing with the wrong sign
 #     gives about -1, a wrong phase or period far less, no motion the still-water drift
 #     only (measured: -0.33);
 #   - the RMS difference over the same window is below 0.4 of the largest linear elevation

@@ -1,11 +1,11 @@
 #!/bin/bash
-# Regression (issue 4): free sloshing in the Faltinsen et al. (2000) tank, L = 1.73 m,
+# Regression: free sloshing in the Faltinsen et al. (2000) tank, L = 1.73 m,
 # depth 0.6 m, started from rest with the surface in the first linear mode,
 # eta = a cos(pi x / L), a = 0.04 m (tutorials/resources/geometry/faltinsenFreeSloshing.geo),
 # dx = 0.02, 8 s (about 5 periods), with both boundary treatments.
 # Asserted: the period of the fluid's centre of mass (it follows the antisymmetric modes,
 # mode 1 dominating, mode 3 at 1/9 of its amplitude) equals the linear first-mode period
-# 1.6678 s within 2 % (the issue's tolerance: linear theory at a/L = 0.023). The period is
+# 1.6678 s within 2 % (the acceptance tolerance: linear theory at a/L = 0.023). The period is
 # the mean time between every other zero crossing after t = 0.5 s (the start from a flat
 # hydrostatic pressure under a curved surface sheds a transient first); a sinusoid fit is
 # biased by the mode-3 content (measured: crossings +1.1 %, plain fit +0.9 to +1.8 %,

@@ -1,5 +1,5 @@
 #!/bin/bash
-# Regression (issue 5): the laboratory wedge drop's closing air cavity, the tutorial's -coarse run
+# Regression: the laboratory wedge drop's closing air cavity, the tutorial's -coarse run
 # (tutorials/wedgeEntry/gong2016Lab, ./Allrun -coarse): the paper's iron wedge (breadth 0.1 m,
 # 30 deg, 11.48 kg/m) entering at 1.981 m/s water 0.6 m deep in the paper's closed 0.9 x 0.975 m
 # tank, two phases, dx = 0.01 (10 particles across the wedge), the paper's model (alpha 0.1 with

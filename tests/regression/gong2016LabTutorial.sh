@@ -1,5 +1,5 @@
 #!/bin/bash
-# Regression (issue 5): the laboratory wedge-drop tutorial's -test run
+# Regression: the laboratory wedge-drop tutorial's -test run
 # (tutorials/wedgeEntry/gong2016Lab, ./Allrun -test), run in a copy of the tree with this build's
 # binaries: the paper's iron wedge (breadth 0.1 m, 30 deg, 11.48 kg/m) entering at 1.981 m/s (the
 # 0.2 m drop), free in y, two phases in a closed 0.4 x 0.3 m tank (0.2 m water under 0.1 m air;

@@ -1,6 +1,6 @@
 #!/bin/bash
 # Regression: still water stays hydrostatic (tutorials/hydrostatic/tank, dx = 0.04, 2 s).
-# Tolerances (issue 2):
+# Tolerances:
 # - pressureInterpolation: bottom-wall pressure within 2 % of rho g H after 2 s (the
 #   acoustic transient of the start has decayed; measured -0.7 % at dx = 0.02, 5 s), and
 #   the largest speed below 2 % of sqrt(g H) (spurious currents of a still column);

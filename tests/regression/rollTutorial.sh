@@ -1,5 +1,5 @@
 #!/bin/bash
-# Regression (issue 4): no fluid particle crosses a moving wall in the roll tutorial's -test
+# Regression: no fluid particle crosses a moving wall in the roll tutorial's -test
 # run (tutorials/sloshing/chen2013Roll, ./Allrun -test: dx = 0.02, omega = 3.09 rad/s,
 # theta0 = 4 deg, 4 s, both boundary treatments), run in a copy of the tree (etc/ and the
 # tutorial's resources/, links resolved) with the binaries of this build.

@@ -1,5 +1,5 @@
 #!/bin/bash
-# Regression (issue 4): a very slowly rolled tank keeps the wall pressure hydrostatic in the
+# Regression: a very slowly rolled tank keeps the wall pressure hydrostatic in the
 # tank frame. The Chen et al. (2013) roll tank of tutorials/sloshing/chen2013Roll (1 m x 1 m,
 # water 0.3 m deep, roll about the bottom centre), dx = 0.02, with the tutorial's model
 # (B = 1e5, alpha 0.01, XSPH 0.1, density diffusion 0.1), rolled by

@@ -1,5 +1,5 @@
 #!/bin/bash
-# Regression (issue 5): a sponge zone (system/sphSchemes `sponge`, SpongeLayers.H) absorbs a
+# Regression: a sponge zone (system/sphSchemes `sponge`, SpongeLayers.H) absorbs a
 # wave that a plain wall reflects.
 # Case: a long shallow tank, L = 5 m, still depth d = 0.2 m (open top, walls 0.35 m high), dx =
 # 0.02 (10 particle rows), the paper's sloshing model (alpha 0.01, XSPH 0.1, MLS every 20 steps,

@@ -1,5 +1,5 @@
 #!/bin/bash
-# Regression (issue 4): no fluid particle crosses a moving wall in the surge tutorial's
+# Regression: no fluid particle crosses a moving wall in the surge tutorial's
 # -test run (tutorials/sloshing/faltinsen2000, ./Allrun -test: dx = 0.02, 3.9 s, both
 # boundary treatments, A = 0.032 m, T = 1.3 s), run in a copy of the tree (etc/ and the
 # tutorial's resources/, links resolved) with the binaries of this build.

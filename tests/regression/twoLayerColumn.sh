@@ -1,5 +1,5 @@
 #!/bin/bash
-# Regression (issue 3): a two-layer hydrostatic column at rest, water (0 <= y <= 0.6 m)
+# Regression: a two-layer hydrostatic column at rest, water (0 <= y <= 0.6 m)
 # under air (0.6 <= y <= 1 m) in a closed 1 m x 1 m tank (tests/data/geometry/rectangle.geo),
 # dx = 0.05, 2 s, the paper's phases (rho 1000 / 1, gamma 7 / 1.4, one B = 2.8e6 for both,
 # background pressure 1000 Pa), pressureInterpolation walls, started from the two-layer
@@ -13,15 +13,15 @@
 #
 # Asserted, at every written time (0.5 s apart) and tolerances:
 # - no air particle below the interface (y < 0.6) and the interface rows (top water row at
-#   0.575, bottom air row at 0.625) moved by at most dx/2 (issue 3);
+#   0.575, bottom air row at 0.625) moved by at most dx/2;
 # - spurious speeds below 2 % of sqrt(g H_w) = 0.049 m/s, H_w = 0.6 m, in both phases
-#   (issue 3; measured: air 0.041 m/s at 0.5 s falling to 0.010 at 2 s, water 0.004);
+#   (measured: air 0.041 m/s at 0.5 s falling to 0.010 at 2 s, water 0.004);
 # - the interface function object's contour is one line across the tank: length 1 m within
 #   2 dx at every written time (measured 0.975 m: it ends where the fluid ends, dx/2 from the
 #   walls);
 # - the bottom pressure (wall probe at the floor's centre, mean over 1.5-2 s) within 2 % of the
 #   two-layer formula p = p_top + rho_a g 0.4 + rho_w g 0.6 (../shared/reference/README.md) with
-#   p_top the pressure the top-wall probe reads over the same interval (issue 3's criterion; the
+#   p_top the pressure the top-wall probe reads over the same interval (the acceptance criterion; the
 #   2 % is the weight of about one particle row of water, dx/H_w = 8 %, divided by four:
 #   measured -1.0 %). p_top is the formula's parameter: in a closed tank the air's pressure level
 #   is not fixed at chi but set by the compressible interface settling in the first 0.1 s

@@ -1,5 +1,5 @@
 #!/bin/bash
-# Regression (issue 5): the early stage of a wedge entering still water at constant speed.
+# Regression: the early stage of a wedge entering still water at constant speed.
 # A 30 deg wedge of breadth 0.5 m (a rigid body of body particles, prescribed motion
 # `constantVelocity` 6.15 m/s down: the paper's "Oger et al." entry speed) with its apex on the
 # surface of 1 m deep water in a 2 m wide open tank (tests/data/geometry/wedgeTank.geo),
@@ -13,7 +13,7 @@
 #   t = 2 ms (after the first contact's acoustic transient: the first 2 ms carry the
 #   viscous impact of the surface row) to 14 ms, lies between von Karman's pi / tan^2(beta) =
 #   9.42 and Wagner's pi^3 / (4 tan^2 beta) = 23.25 (../shared/reference/README.md: Wagner
-#   over-predicts at moderate deadrise, so the two bound the early stage; issue 5). Measured
+#   over-predicts at moderate deadrise, so the two bound the early stage). Measured
 #   (2026-12-14): 15.7, 15.1, 13.5, 11.9, 11.9, 10.8 (falling with t: the jets' root is
 #   resolved by fewer particles than the wetted length grows);
 # - the force grows with t (the last window's mean force over 2x the first's: measured 3.0x);

@@ -1,5 +1,5 @@
 #!/bin/bash
-# Regression (issue 5): the wedge-entry tutorial's -test run (tutorials/wedgeEntry/zhao1996,
+# Regression: the wedge-entry tutorial's -test run (tutorials/wedgeEntry/zhao1996,
 # ./Allrun -test), run in a copy of the tree with this build's binaries: a 30 deg wedge of
 # breadth 0.5 m whose apex touches still water at 6.15 m/s, in a 2 x 1 m open tank, dx = 0.02,
 # the paper's model (alpha 0.1 with the switch, XSPH 0.5, B = 7e5, chi = 1000 Pa, MLS every
@@ -11,7 +11,7 @@
 # - each run reaches t = 20 ms (the solver stops with an error on a NaN, an escaped particle or
 #   a density out of range, so reaching the end means none happened);
 # - no fluid particle (water or air) inside the wedge at any written time (every 2.5 ms, 9
-#   times per run) of the three runs (the issue: "no fluid particle enters the wedge"): the
+#   times per run) of the three runs ("no fluid particle enters the wedge"): the
 #   wedge's triangle placed from the forces function object's bodyState.dat (x, y, theta;
 #   sphtools.fluid_inside_body); tolerance zero, as tests/regression/wedgeWagner.sh since the
 #   wall-penetration guard covers the ends of the faces (before, it left a gap at the apex and

@@ -1,7 +1,7 @@
 #!/bin/bash
 # Regression: the paper's dam break, single phase (tutorials/damBreak/zhou1999), dx = 0.04
 # (H/15), to t sqrt(g/H) = 6. Tolerances and why:
-# - no fluid particle inside a wall, in any written state (issue 2): exact;
+# - no fluid particle inside a wall, in any written state: exact;
 # - gauges against Zhou et al. (1999) over the stage the paper calls stable (gauge 1:
 #   t* 3-5.5, gauge 2: t* 2.3-6): RMS error below 0.12 H and 0.10 H. At this coarse
 #   resolution the flow there is only 3-5 particles deep (measured 0.075 H and 0.050 H).

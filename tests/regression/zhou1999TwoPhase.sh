@@ -1,5 +1,5 @@
 #!/bin/bash
-# Regression (issue 3): the coarse two-phase Zhou dam break, the tutorial's default run
+# Regression: the coarse two-phase Zhou dam break, the tutorial's default run
 # (tutorials/damBreak/zhou1999TwoPhase, ./Allrun: dx = 0.04, 450 water + 3,150 air particles,
 # the paper's switched alpha 0.03, XSPH 0.5, B = 2.8e6 for both phases, chi = 1000 Pa,
 # pressureInterpolation, no MLS; and the same case without the air in singlePhase/), to

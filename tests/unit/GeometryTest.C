@@ -1,4 +1,4 @@
-// Unit tests of solver/sph/geometry: GmshGeometry (gmsh .geo/.msh, meshio
+// Unit tests of solver/geometry: GmshGeometry (gmsh .geo/.msh, meshio
 // conversion), PolygonRegion, Polyline helpers.
 #include "GmshGeometry.H"
 #include "PolygonRegion.H"

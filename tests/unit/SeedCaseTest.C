@@ -1,5 +1,5 @@
 // Unit tests of the library side of seedParticles and makeBoundaryParticles
-// (solver/sph/geometry/FluidSeeding, BoundaryParticles, ParticleSubsets):
+// (solver/geometry/FluidSeeding, BoundaryParticles, ParticleSubsets):
 // dictionaries parsed from text, geometry from tests/data/geometry.
 #include "BoundaryParticles.H"
 #include "FluidSeeding.H"

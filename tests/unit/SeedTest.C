@@ -1,4 +1,4 @@
-// Unit tests of the lattice seeding (solver/sph/geometry/LatticeSeeder).
+// Unit tests of the lattice seeding (solver/geometry/LatticeSeeder).
 #include "GmshGeometry.H"
 #include "LatticeSeeder.H"
 

@@ -48,7 +48,7 @@ TEST(Solver, StillWaterStaysHydrostaticPressureInterpolation)
     SphSolver s = sphtest::makeTankSolver(0.02, "pressureInterpolation");
     run(s, 1.0);
     const double H = 0.3, ref = 1000 * 9.81 * H;
-    // 2 %: the tolerance for the hydrostatic test; after 1 s the
+    // 2 %: the acceptance tolerance of the hydrostatic test; after 1 s the
     // initial acoustic transient (c0 = 25 m/s, ~40 wall reflections) has decayed
     EXPECT_NEAR(bottomWallPressure(s, 0.4) / ref, 1.0, 0.02);
     // spurious speeds below 2 % of sqrt(g H)

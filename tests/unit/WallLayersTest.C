@@ -1,4 +1,4 @@
-// Unit tests of WallLayerGenerator (solver/sph/geometry): counts, normals,
+// Unit tests of WallLayerGenerator (solver/geometry): counts, normals,
 // foot points and the side of the solid for tanks, bodies and open walls.
 #include "GmshGeometry.H"
 #include "PolygonRegion.H"

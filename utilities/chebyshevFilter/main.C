@@ -64,7 +64,7 @@ Description
     Two-phase SPH simulation of fluid-structure interactions, J. Fluids
     Struct. 65, 155-179, appendix; S. W. Smith (1997), The Scientist and
     Engineer's Guide to Digital Signal Processing, ch. 20 "Chebyshev
-    filters". Library: solver/sph/signal/ChebyshevLowPass_Smith1997.H.
+    filters". Library: solver/signal/ChebyshevLowPass_Smith1997.H.
 
 Usage
     chebyshevFilter (-order N -cutoff HZ | -passband HZ -stopband HZ

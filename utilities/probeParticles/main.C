@@ -157,7 +157,7 @@ int main(int argc, char** argv)
         d.g = readGravity(caseDir);
 
         readState(times.front().path / "particles.h5", d.p, d.info);
-        if (d.info.dx > 0.0 && std::abs(d.info.dx - d.schemes.dx) > 1e-9 * d.schemes.dx)
+        if (d.info.dx > 0.0 && !sameParticleSpacing(d.info.dx, d.schemes.dx))
             warning((times.front().path / "particles.h5").string() + ": saved with dx " + formatNumber(d.info.dx)
                     + ", system/sphSchemes has particleSpacing " + formatNumber(d.schemes.dx)
                     + "; sampling uses system/sphSchemes");

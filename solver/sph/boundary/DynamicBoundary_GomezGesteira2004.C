@@ -11,7 +11,7 @@ void DynamicBoundary_GomezGesteira2004::updateWalls(SolverData& d)
     #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n; ++i)
     {
-        if (P.kind[i] == 0) continue;
+        if (P.isFluid(i)) continue;
         const Phase& ph = phases[P.phase[i]];
         P.p[i] = ph.pressure(d.rhon[i]);
         d.c[i] = ph.soundSpeed(d.rhon[i]);

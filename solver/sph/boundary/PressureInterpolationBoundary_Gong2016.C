@@ -29,7 +29,7 @@ void PressureInterpolationBoundary_Gong2016::init(SolverData& d)
     for (std::size_t i = 0; i < P.size(); ++i)
     {
         maxId = std::max(maxId, P.id[i]);
-        if (P.kind[i] == 0) continue;
+        if (P.isFluid(i)) continue;
         wallIds_.push_back(P.id[i]);
         if (P.layer[i] == 0) segmentIds_.push_back(P.id[i]);
         const double nn = std::hypot(P.nx[i], P.ny[i]);
@@ -76,7 +76,13 @@ void PressureInterpolationBoundary_Gong2016::init(SolverData& d)
 
 void PressureInterpolationBoundary_Gong2016::updateWalls(SolverData& d)
 {
-    auto& P = d.p;
+    projectOntoSegments(d);
+    interpolateWallPressures(d);
+}
+
+void PressureInterpolationBoundary_Gong2016::projectOntoSegments(const SolverData& d)
+{
+    const auto& P = d.p;
     const double half = 0.5 * segLength_;
     const double dist = distance_;
     const double reach = std::hypot(dist, half);
@@ -101,7 +107,7 @@ void PressureInterpolationBoundary_Gong2016::updateWalls(SolverData& d)
         d.cells.forEachRangeInBox(cx, cy, reach, [&](std::size_t b0, std::size_t b1) {
             for (std::size_t a = b0; a < b1; ++a)
             {
-                if (kind[a] != 0) continue;
+                if (!isFluidKind(kind[a])) continue;
                 const double rx = x[a] - fx, ry = y[a] - fy;
                 const double dn = rx * nx + ry * ny;
                 if (dn < 0.0 || dn > dist) continue;
@@ -117,8 +123,14 @@ void PressureInterpolationBoundary_Gong2016::updateWalls(SolverData& d)
         segP_[s] = cnt ? sp / cnt : 0.0;
         segRho_[s] = cnt ? sr / cnt : 0.0;
     }
+}
 
+void PressureInterpolationBoundary_Gong2016::interpolateWallPressures(SolverData& d) const
+{
     // 3-5: eq. (15) per wall particle (uniform dS_i = dx cancels)
+    auto& P = d.p;
+    const double* x = P.x.data(); const double* y = P.y.data();
+    const auto& idx = d.indexOfId;
     const auto& phases = d.phases.phases();
     const bool extrap = layerExtrapolation_;
     const std::size_t nw = wallIds_.size();

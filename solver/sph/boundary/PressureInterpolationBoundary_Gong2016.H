@@ -59,6 +59,11 @@ class PressureInterpolationBoundary_Gong2016 : public BoundaryTreatment
     double sensorRadius_ = 2.0;         //!< S_sensor half length / h
     bool layerExtrapolation_ = true;    //!< hydrostatic continuation to each wall layer
 
+    //- Steps 1-2: the mean projected pressure and density of each segment
+    void projectOntoSegments(const SolverData& d);
+    //- Steps 3-5: eq. (15) for every wall particle: p, rho and c
+    void interpolateWallPressures(SolverData& d) const;
+
 public:
     static constexpr const char* typeName = "pressureInterpolation";
     static std::vector<std::string> coefficientKeys()

@@ -17,14 +17,14 @@ void WallPenetrationGuard::init(const SolverData& d)
     const auto& P = d.p;
     segmentIds_.clear();
     for (std::size_t i = 0; i < P.size(); ++i)
-        if (P.kind[i] != 0 && P.layer[i] == 0) segmentIds_.push_back(P.id[i]);
+        if (!P.isFluid(i) && P.layer[i] == 0) segmentIds_.push_back(P.id[i]);
     std::sort(segmentIds_.begin(), segmentIds_.end());
     minDistance_ = minWallDistance_ * d.schemes.dx;
     halfLength_ = 0.5 * d.schemes.dx;
 
     // each segment's extent on both sides: half way to the same face's next
     // segment, a whole dx at the end of a face (see the header)
-    const double dx = d.schemes.dx, cos30 = std::sqrt(3.0) / 2.0;
+    const double dx = d.schemes.dx;
     const std::size_t ns = segmentIds_.size();
     std::vector<std::size_t> idx(ns);
     for (std::size_t k = 0; k < ns; ++k) idx[k] = static_cast<std::size_t>(d.indexOfId[static_cast<std::size_t>(segmentIds_[k])]);
@@ -36,6 +36,17 @@ void WallPenetrationGuard::init(const SolverData& d)
     std::vector<std::size_t> byX(ns);
     for (std::size_t k = 0; k < ns; ++k) byX[k] = k;
     std::sort(byX.begin(), byX.end(), [&](std::size_t a, std::size_t b) { return P.wx[idx[a]] < P.wx[idx[b]]; });
+    faceReach(P, idx, byX, endMinus, endPlus, dx);
+    cornerReach(P, idx, byX, endMinus, endPlus, dx);
+    std::sort(tips_.begin(), tips_.end(), [](const Tip& x, const Tip& y) { return x.segment < y.segment; });
+}
+
+void WallPenetrationGuard::faceReach(const ParticleSet& P, const std::vector<std::size_t>& idx,
+                                     const std::vector<std::size_t>& byX, std::vector<char>& endMinus,
+                                     std::vector<char>& endPlus, double dx)
+{
+    const double cos30 = std::sqrt(3.0) / 2.0;
+    const std::size_t ns = idx.size();
     for (std::size_t ia = 0; ia < ns; ++ia)
     {
         const std::size_t ka = byX[ia], a = idx[ka];
@@ -55,7 +66,14 @@ void WallPenetrationGuard::init(const SolverData& d)
             else { reachMinus_[kb] = std::min(reachMinus_[kb], -0.5 * ob); endMinus[kb] = 0; }
         }
     }
+}
 
+void WallPenetrationGuard::cornerReach(const ParticleSet& P, const std::vector<std::size_t>& idx,
+                                       const std::vector<std::size_t>& byX, const std::vector<char>& endMinus,
+                                       const std::vector<char>& endPlus, double dx)
+{
+    const double cos30 = std::sqrt(3.0) / 2.0;
+    const std::size_t ns = idx.size();
     // a face's end at an acute convex corner (a wedge's 30 deg chine): the body
     // is thinner than dx/2 over the corner's last dx / (2 tan(angle/2)), so no
     // first-layer particle fits there and the end segment's whole dx falls
@@ -99,7 +117,6 @@ void WallPenetrationGuard::init(const SolverData& d)
         extend(cornerPlus, facePlus, 1.0, reachPlus_[ka]);
         extend(cornerMinus, faceMinus, -1.0, reachMinus_[ka]);
     }
-    std::sort(tips_.begin(), tips_.end(), [](const Tip& x, const Tip& y) { return x.segment < y.segment; });
 }
 
 void WallPenetrationGuard::apply(SolverData& d)
@@ -126,7 +143,7 @@ void WallPenetrationGuard::apply(SolverData& d)
         d.cells.forEachRangeInBox(fx, fy, reach, [&](std::size_t b0, std::size_t b1) {
             for (std::size_t a = b0; a < b1; ++a)
             {
-                if (P.kind[a] != 0) continue;
+                if (!P.isFluid(a)) continue;
                 const double rx = P.x[a] - fx, ry = P.y[a] - fy;
                 const double dn = rx * nx + ry * ny;
                 // only a particle that can have just crossed: at most 0.5 dx behind the

@@ -71,6 +71,15 @@ class WallPenetrationGuard
     double minDistance_ = 0.0, halfLength_ = 0.0, reach_ = 0.0;
     std::size_t corrections_ = 0;
 
+    //- Each segment's reach along its face: half way to the same face's
+    //  next segment (idx: particle index of segment k, byX: segments by x);
+    //  endMinus/endPlus: no same-face neighbour on that side
+    void faceReach(const ParticleSet& P, const std::vector<std::size_t>& idx, const std::vector<std::size_t>& byX,
+                   std::vector<char>& endMinus, std::vector<char>& endPlus, double dx);
+    //- A face's end that reaches an acute convex corner (the tips)
+    void cornerReach(const ParticleSet& P, const std::vector<std::size_t>& idx, const std::vector<std::size_t>& byX,
+                     const std::vector<char>& endMinus, const std::vector<char>& endPlus, double dx);
+
 public:
     WallPenetrationGuard() = default;
     //- minWallDistance of the `boundary` dictionary of system/sphSchemes:

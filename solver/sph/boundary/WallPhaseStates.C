@@ -16,7 +16,7 @@ void updateWallPhaseStates(SolverData& d)
     #pragma omp parallel for schedule(static)
     for (std::size_t b = 0; b < n; ++b)
     {
-        if (P.kind[b] == 0) continue;
+        if (P.isFluid(b)) continue;
         const double volume = P.m[b] / phases[P.phase[b]].rho0;
         for (std::size_t k = 0; k < np; ++k)
         {

@@ -86,6 +86,24 @@ Cavity::Cavity(const std::string& name, const Dictionary& dict, const SolverData
 }
 
 
+void Cavity::writeRow(double time) const
+{
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    double total = 0.0;
+    for (const auto& c : cavities_) total += c.volume;
+    std::vector<double> row = {static_cast<double>(cavities_.size()), total};
+    for (std::size_t k = 0; k < maxCavities_; ++k)
+    {
+        if (k < cavities_.size())
+        {
+            const Region& c = cavities_[k];
+            row.insert(row.end(), {c.volume, c.meanPressure, c.centroid[0], c.centroid[1]});
+        }
+        else row.insert(row.end(), {nan, nan, nan, nan});
+    }
+    table_->writeRow(time, row);
+}
+
 void Cavity::sample(const SolverData& d)
 {
     const ParticleSet& p = d.p;
@@ -153,20 +171,7 @@ void Cavity::sample(const SolverData& d)
         return a.centroid[1] < b.centroid[1];
     });
 
-    const double nan = std::numeric_limits<double>::quiet_NaN();
-    double total = 0.0;
-    for (const auto& c : cavities_) total += c.volume;
-    std::vector<double> row = {static_cast<double>(cavities_.size()), total};
-    for (std::size_t k = 0; k < maxCavities_; ++k)
-    {
-        if (k < cavities_.size())
-        {
-            const Region& c = cavities_[k];
-            row.insert(row.end(), {c.volume, c.meanPressure, c.centroid[0], c.centroid[1]});
-        }
-        else row.insert(row.end(), {nan, nan, nan, nan});
-    }
-    table_->writeRow(d.info.time, row);
+    writeRow(d.info.time);
 }
 
 } // namespace sph

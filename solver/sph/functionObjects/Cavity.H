@@ -116,6 +116,10 @@ private:
     std::vector<std::uint32_t> parent_, size_;   //!< union-find over the search's members
     std::vector<Region> cavities_;
     double openHeight_ = 0.0;
+
+    //- The sample's row: count, total volume, then volume, pressure and
+    //  centroid of the largest maxCavities (nan where fewer)
+    void writeRow(double time) const;
 };
 
 } // namespace sph

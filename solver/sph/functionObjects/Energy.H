@@ -26,7 +26,7 @@
   fluid (the centre of mass measures the antisymmetric sloshing modes
   without the noise of a wave gauge); and walls.dat, what the walls and
   bodies give the fluid (the pressure and viscous forces of their particles
-  on the fluid particles, WcsphForces_ColagrossiLandrini2003.H):
+  on the fluid particles, PressureGradient_ColagrossiLandrini2003.H):
 
       forceX forceY    F = sum_a m_a a_a^walls = sum_a sum_b m_a a_ab    [N/m]
       power            P = sum_a sum_b m_a a_ab . u_b                     [W/m]

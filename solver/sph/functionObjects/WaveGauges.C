@@ -157,6 +157,29 @@ double WaveGauges::connectedColumnTop(double x, double y0, double y1, double dx)
     return top;
 }
 
+namespace
+{
+
+//- The lowest and highest particle in the gauges' frame (the highest plus
+//  the kernel support), (0, support) without particles
+template<class ToFrame>
+void verticalExtent(const ParticleSet& p, const ToFrame& toFrame, double support, double& ylo, double& yhi)
+{
+    ylo = std::numeric_limits<double>::max();
+    yhi = -ylo;
+    for (std::size_t i = 0; i < p.size(); ++i)
+        if (std::isfinite(p.x[i]) && std::isfinite(p.y[i]))
+        {
+            const double yi = toFrame(p.x[i], p.y[i])[1];
+            ylo = std::min(ylo, yi);
+            yhi = std::max(yhi, yi);
+        }
+    if (ylo > yhi) ylo = yhi = 0.0;
+    yhi += support;
+}
+
+} // namespace
+
 void WaveGauges::sample(const SolverData& d)
 {
     const ParticleSet& p = d.p;
@@ -170,23 +193,8 @@ void WaveGauges::sample(const SolverData& d)
 
     // vertical extent of all particles (for gauges without a range)
     double ylo = 0.0, yhi = 0.0;
-    bool haveExtent = false;
-    for (const auto& g : gauges_)
-        if (g.autoRange && !haveExtent)
-        {
-            ylo = std::numeric_limits<double>::max();
-            yhi = -ylo;
-            for (std::size_t i = 0; i < p.size(); ++i)
-                if (std::isfinite(p.x[i]) && std::isfinite(p.y[i]))
-                {
-                    const double yi = toFrame(p.x[i], p.y[i])[1];
-                    ylo = std::min(ylo, yi);
-                    yhi = std::max(yhi, yi);
-                }
-            if (ylo > yhi) ylo = yhi = 0.0;
-            yhi += sc.support;
-            haveExtent = true;
-        }
+    if (std::any_of(gauges_.begin(), gauges_.end(), [](const auto& g) { return g.autoRange; }))
+        verticalExtent(p, toFrame, sc.support, ylo, yhi);
 
     const double dy = 0.25 * sc.dx;
     withKernel(sc.kernel, sc.h, [&](const auto& kernel) {

@@ -24,6 +24,9 @@
           //   before the first / after the last row the end values hold, at rest
       }
 
+  The law of each type is a class of MotionLaws.H, chosen from the table in
+  MotionLaw.C; this class moves the patches with it.
+
   The geometry made by makeBoundaryParticles is the position at t = 0: the
   walls move by X(t) - X(0) and turn by theta(t) - theta(0) about the moving
   origin, so X = A cos(omega t) starts at rest where the geometry is.
@@ -37,6 +40,7 @@
 #pragma once
 
 #include "Dictionary.H"
+#include "MotionLaw.H"
 #include "SolverData.H"
 
 #include <filesystem>
@@ -46,13 +50,6 @@
 
 namespace sph
 {
-
-//- Kinematics of a rigid motion at one time
-struct RigidState
-{
-    Vector2 X{0, 0}, V{0, 0}, A{0, 0};   //!< translation of the origin and its derivatives
-    double theta = 0, omega = 0, alpha = 0;  //!< rotation angle and its derivatives
-};
 
 //- The rigid map of the tank frame at one time: r = c + R (r0 - o)
 struct RigidMap
@@ -73,31 +70,13 @@ struct RigidMap
 
 class PrescribedMotion
 {
-public:
-    enum class Type { none, oscillatingLinear, oscillatingRotating, table, constantVelocity };
-
-    //- Natural cubic spline through (t_i, f_i)
-    struct Spline
-    {
-        std::vector<double> t, f, m;   //!< knots, values, second derivatives
-        void fit(std::vector<double> tt, std::vector<double> ff);
-        //- value, first and second derivative at s (held constant outside)
-        void eval(double s, double& v, double& d1, double& d2) const;
-    };
-
-private:
-    Type type_ = Type::none;
-    double amplitude_ = 0, omega_ = 0, rampTime_ = 0;
-    bool cosine_ = false;
-    Vector2 direction_{1, 0}, origin_{0, 0};
-    Vector2 velocity_{0, 0};             //!< constantVelocity
+    std::shared_ptr<const MotionLaw> law_;   //!< null: no motion
+    Vector2 origin_{0, 0};                   //!< the law's origin at t = 0
     bool explicitPatches_ = false;       //!< patches given (not the default: every wall patch)
-    std::vector<int> groups_;            //!< moving wall groups
     std::vector<char> moves_;            //!< per group
-    Spline tx_, ty_, tth_;               //!< table motion
 
-    //- r(t), r', r'' of the ramp
-    void ramp(double t, double& r, double& r1, double& r2) const;
+    //- The moving patches: `patches`, or every wall patch
+    void readPatches(const Dictionary& d, const std::vector<std::string>& groupNames);
 
 public:
     static PrescribedMotion read(const std::filesystem::path& caseDir, const std::vector<std::string>& groupNames);
@@ -116,12 +95,13 @@ public:
     //  the default; FatalError when they were listed explicitly
     void exclude(const std::vector<char>& groups, const std::vector<std::string>& groupNames);
 
-    bool active() const { return type_ != Type::none; }
-    Type type() const { return type_; }
+    bool active() const { return law_ != nullptr; }
+    //- The law's type name ("none" without motion)
+    std::string type() const { return law_ ? law_->name() : "none"; }
     const Vector2& origin() const { return origin_; }
 
     //- Displacement of the origin and rotation at time t, with derivatives
-    RigidState state(double t) const;
+    RigidState state(double t) const { return law_ ? law_->state(t) : RigidState{}; }
 
     //- The tank frame: a point r0 given in the geometry's coordinates (the
     //  walls' position at t = 0) is at toLab(r0, t) at time t:

@@ -127,7 +127,7 @@ void RigidBodies::setParticleKinematics(SolverData& d, std::size_t j, double dtH
     auto& P = d.p;
     for (std::size_t i = 0; i < P.size(); ++i)
     {
-        if (P.kind[i] == 0) continue;
+        if (P.isFluid(i)) continue;
         const auto g = static_cast<std::size_t>(P.group[i]);
         if (g >= b.groups.size() || !b.groups[g]) continue;
         const double rx = P.x[i] - s.X[0], ry = P.y[i] - s.X[1];
@@ -259,7 +259,7 @@ void RigidBodies::advance(SolverData& d, double t, double dt, double dtAvg) cons
         const double c = std::cos(dth), sn = std::sin(dth);
         for (std::size_t i = 0; i < P.size(); ++i)
         {
-            if (P.kind[i] == 0) continue;
+            if (P.isFluid(i)) continue;
             const auto g = static_cast<std::size_t>(P.group[i]);
             if (g >= b.groups.size() || !b.groups[g]) continue;
             double rx = P.x[i] - Xold[0], ry = P.y[i] - Xold[1];

@@ -23,7 +23,7 @@
       }
 
   The fluid's load on a body is the reaction of the pair forces of its
-  particles on the fluid particles (WcsphForces_ColagrossiLandrini2003.H):
+  particles on the fluid particles (pair term RigidBodyLoads.H):
   F = -sum_a m_a sum_{b in body} a_ab, moment M = -sum_a m_a sum_b
   (r_b - X) x a_ab about the centre of mass X, pressure (eq. 4) and viscous
   (artificial, eq. 7, and laminar) parts kept apart. So the fluid's and the

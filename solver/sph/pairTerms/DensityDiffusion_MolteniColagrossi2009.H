@@ -83,7 +83,7 @@ struct DensityDiffusion
     }
     SPH_PAIR_INLINE void pair(const PairParticle& a, const Pair& q, Local& l, SharedSums&) const
     {
-        if (kind[q.b] == 0 && phase[q.b] == a.phase)
+        if (isFluidKind(kind[q.b]) && phase[q.b] == a.phase)
         {
             const double rH = l.rhoH * (gx * (-q.rx) + gy * (-q.ry));   // g.(r_b - r_a)
             l.sum += q.mb / q.rb * q.F * (q.rb - a.rho - rH);

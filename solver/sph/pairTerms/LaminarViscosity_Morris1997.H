@@ -49,7 +49,7 @@ struct LaminarViscosity
 
     SPH_PAIR_INLINE void pair(const PairParticle& a, Pair& q, Local& l, SharedSums& s) const
     {
-        const double nub = kind[q.b] == 0 ? (*phases)[phase[q.b]].nu : l.nua;
+        const double nub = isFluidKind(kind[q.b]) ? (*phases)[phase[q.b]].nu : l.nua;
         q.lam = q.mb * (l.nua / q.rb + nub / a.rho) * q.F * q.r2 / (q.r2 + eta2);
         s.ax += q.lam * q.uabx;
         s.ay += q.lam * q.uaby;

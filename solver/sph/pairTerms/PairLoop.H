@@ -202,7 +202,7 @@ void pairLoop(SolverData& d, const Kernel& K, const Terms&... terms)
                     q.uabx = A.u - u[b]; q.uaby = A.v - v[b];
                     q.urdot = q.uabx * rx + q.uaby * ry;
                     q.mb = m[b]; q.rb = rho[b]; q.cb = c[b];
-                    q.wall = kind[b] != 0;
+                    q.wall = !isFluidKind(kind[b]);
                     pairLoopDetail::onPair<Wall>(tt, locals, A, q, s, Seq{});
                 }
             });
@@ -221,7 +221,7 @@ void pairLoop(SolverData& d, const Kernel& K, const Terms&... terms)
         for (std::size_t a = 0; a < n; ++a)
         {
             const PairParticle A{a, x[a], y[a], u[a], v[a], rho[a], p[a], c[a], kk[a], phase[a]};
-            if (kind[a] == 0)
+            if (isFluidKind(kind[a]))
                 sum(A, std::false_type{});
             else if constexpr (anyOnWalls)
                 sum(A, std::true_type{});

@@ -58,7 +58,7 @@ struct Xsph
 
     SPH_PAIR_INLINE void pair(const PairParticle& a, const Pair& q, Local& l, SharedSums&) const
     {
-        if (kind[q.b] == 0 && phase[q.b] == a.phase)
+        if (isFluidKind(kind[q.b]) && phase[q.b] == a.phase)
         {
             const double w = q.mb / (0.5 * (a.rho + q.rb)) * K.W(q.r);
             l.u -= w * q.uabx;

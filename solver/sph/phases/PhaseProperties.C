@@ -23,7 +23,7 @@ PhaseProperties PhaseProperties::fromDictionary(const Dictionary& dict)
     for (const auto& n : names)
     {
         const Dictionary& d = dict.subDict(n);
-        d.checkKeys({"rho0", "gamma", "B", "c0", "nu", "cohesion"});
+        d.checkKeys({"rho0", "gamma", "B", "c0", "nu"});
         Phase ph;
         ph.name = n;
         ph.rho0 = d.getInRange<double>("rho0", 1e-6, 1e6);
@@ -41,7 +41,6 @@ PhaseProperties PhaseProperties::fromDictionary(const Dictionary& dict)
             ph.B = ph.rho0 * ph.c0 * ph.c0 / ph.gamma;
         }
         ph.chi = pp.chi_;
-        ph.cohesion = d.getOrDefaultInRange<double>("cohesion", 0.0, 0.0, 1e12);
         ph.nu = d.getOrDefaultInRange<double>("nu", 0.0, 0.0, 1e3);
         pp.phases_.push_back(ph);
     }

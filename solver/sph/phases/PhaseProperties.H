@@ -4,11 +4,12 @@
   The phases of a case (constant/phaseProperties) with their equation of
   state, eq. (6) of Gong et al. (2016), after Colagrossi & Landrini (2003):
 
-      P = B [ (rho/rho0)^gamma - 1 ] + chi - a rho^2
+      P = B [ (rho/rho0)^gamma - 1 ] + chi
 
   B = rho0 c0^2 / gamma is given directly (`B`) or through the reference
-  sound speed (`c0`); chi (`backgroundPressure`) is shared by all phases; a
-  (`cohesion`) is the artificial cohesion of the light phase (default 0).
+  sound speed (`c0`); chi (`backgroundPressure`) is shared by all phases.
+  Colagrossi & Landrini's artificial cohesion of the light phase (- a rho^2)
+  is not modelled: the paper does not use it, and no case here needs it.
 
   Reference: K. Gong, S. Shao, H. Liu, B. Wang, S.-K. Tan (2016), Two-phase
   SPH simulation of fluid-structure interactions, J. Fluids Struct. 65,
@@ -36,12 +37,11 @@ struct Phase
     double B = 0.0;         //!< stiffness [Pa]
     double c0 = 0.0;        //!< reference sound speed sqrt(gamma B / rho0) [m/s]
     double chi = 0.0;       //!< background pressure (shared) [Pa]
-    double cohesion = 0.0;  //!< artificial cohesion coefficient a [Pa m^6/kg^2]
     double nu = 0.0;        //!< kinematic viscosity [m^2/s] (0: inviscid + artificial viscosity)
 
     double pressure(double rho) const
     {
-        return B * (powGamma(rho / rho0) - 1.0) + chi - cohesion * rho * rho;
+        return B * (powGamma(rho / rho0) - 1.0) + chi;
     }
 
     //- (rho/rho0)^gamma; gamma = 7 (water) without std::pow (per particle per step)
@@ -51,7 +51,7 @@ struct Phase
         return std::pow(r, gamma);
     }
 
-    //- Inverse of pressure() for cohesion = 0 (used for hydrostatic starts
+    //- Inverse of pressure() (used for hydrostatic starts
     //  and wall densities); clipped so that a tension below -B gives a
     //  tiny positive density instead of NaN.
     double density(double p) const

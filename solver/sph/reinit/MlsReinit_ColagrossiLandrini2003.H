@@ -47,7 +47,7 @@ void mlsReinitialise(SolverData& d, const Kernel& K, std::vector<double>& newRho
     #pragma omp parallel for schedule(dynamic, 256)   // walls and fluid cost differently: balance
     for (std::size_t a = 0; a < n; ++a)
     {
-        if (kind[a] != 0) { newRho[a] = rho[a]; continue; }
+        if (!isFluidKind(kind[a])) { newRho[a] = rho[a]; continue; }
         const double xa = x[a], ya = y[a];
         const std::int32_t pha = phase[a];
         // f(b, rx, ry, W_ab) for the same-phase fluid neighbours b within the support
@@ -55,7 +55,7 @@ void mlsReinitialise(SolverData& d, const Kernel& K, std::vector<double>& newRho
             d.cells.forEachNeighbourRange(xa, ya, [&](std::size_t b0, std::size_t b1) {
                 for (std::size_t b = b0; b < b1; ++b)
                 {
-                    if (kind[b] != 0 || phase[b] != pha) continue;
+                    if (!isFluidKind(kind[b]) || phase[b] != pha) continue;
                     const double rx = xa - x[b], ry = ya - y[b];
                     const double r2 = rx * rx + ry * ry;
                     if (r2 >= sup2) continue;

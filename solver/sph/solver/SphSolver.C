@@ -21,7 +21,7 @@ SphSolver::SphSolver(ParticleSet particles, StateInfo info, SphSchemes schemes,
     d_.schemes = schemes;
     d_.phases = std::move(phases);
     d_.g = g;
-    if (d_.info.dx > 0 && std::abs(d_.info.dx - schemes.dx) > 1e-9 * schemes.dx)
+    if (d_.info.dx > 0 && !sameParticleSpacing(d_.info.dx, schemes.dx))
     {
         std::ostringstream os;
         os << "the particles were made with particleSpacing " << d_.info.dx
@@ -43,7 +43,7 @@ SphSolver::SphSolver(ParticleSet particles, StateInfo info, SphSchemes schemes,
                              + std::to_string(d_.phases.size()) + " phase(s)");
         if (P.id[i] < 0 || static_cast<std::size_t>(P.id[i]) >= P.size())
             throw FatalError("particle ids must be 0..N-1 (found id " + std::to_string(P.id[i]) + ")");
-        if (P.kind[i] == 0) ++d_.nFluid; else ++d_.nWall;
+        if (P.isFluid(i)) ++d_.nFluid; else ++d_.nWall;
     }
     d_.resizeScratch();
     setDomain();
@@ -57,7 +57,7 @@ SphSolver::SphSolver(ParticleSet particles, StateInfo info, SphSchemes schemes,
     // follows their own EOS from the continuity of all their neighbours)
     std::vector<std::size_t> nFluidOf(d_.phases.size(), 0), nWallOf(d_.phases.size(), 0);
     for (std::size_t i = 0; i < P.size(); ++i)
-        ++(P.kind[i] == 0 ? nFluidOf : nWallOf)[static_cast<std::size_t>(P.phase[i])];
+        ++(P.isFluid(i) ? nFluidOf : nWallOf)[static_cast<std::size_t>(P.phase[i])];
     const auto nFluidPhases = std::count_if(nFluidOf.begin(), nFluidOf.end(), [](std::size_t c) { return c > 0; });
     const bool dynamicWalls = models_.boundary->wallsIntegrateDensity();
     for (const auto& ph : d_.phases.phases()) laminar_ = laminar_ || ph.nu > 0.0;
@@ -136,7 +136,7 @@ double SphSolver::maxDeltaT(double maxCo) const
     #pragma omp parallel for reduction(min : minCfl) reduction(max : maxAcc) schedule(static)
     for (std::size_t i = 0; i < n; ++i)
     {
-        if (P.kind[i] != 0) continue;
+        if (!P.isFluid(i)) continue;
         double c = phases[P.phase[i]].soundSpeed(P.rho[i]);
         // two phases: a light particle next to a stiff phase oscillates with
         // c^2 ~ K_stiff / rho_light (see the header)
@@ -163,7 +163,7 @@ void SphSolver::preSolve()
     #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n; ++i)
     {
-        if (P.kind[i] == 0)
+        if (P.isFluid(i))
         {
             d_.un[i] = P.u[i] + hdt * P.ax[i];
             d_.vn[i] = P.v[i] + hdt * P.ay[i];
@@ -208,7 +208,7 @@ void SphSolver::forces()
     double fx = 0, fy = 0, pw = 0;
     for (std::size_t i = 0; i < P.size(); ++i)
     {
-        if (P.kind[i] != 0) continue;
+        if (!P.isFluid(i)) continue;
         const double wx = P.m[i] * d_.wax[i], wy = P.m[i] * d_.way[i];
         fx += wx;
         fy += wy;
@@ -220,22 +220,66 @@ void SphSolver::forces()
     bodies_.collectLoads(d_);
 }
 
+void SphSolver::checkDivergence(double dt) const
+{
+    const auto& P = d_.p;
+    const std::size_t n = P.size();
+    const auto& phases = d_.phases.phases();
+    const double xmin = d_.cells.xmin(), xmax = d_.cells.xmax();
+    const double ymin = d_.cells.ymin(), ymax = d_.cells.ymax();
+    int failed = 0;
+    #pragma omp parallel for schedule(static) reduction(max : failed)
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        if (!P.isFluid(i)) continue;
+        const double r = P.rho[i] / phases[P.phase[i]].rho0;
+        const bool ok = std::isfinite(P.x[i]) && std::isfinite(P.y[i]) && std::isfinite(P.u[i])
+                     && std::isfinite(P.v[i]) && P.x[i] >= xmin && P.x[i] <= xmax
+                     && P.y[i] >= ymin && P.y[i] <= ymax && r >= densityMin_ && r <= densityMax_;
+        if (!ok) failed = 1;
+    }
+    if (!failed) return;
+    {
+        // report the first failing particle (serial, deterministic)
+        for (std::size_t i = 0; i < n; ++i)
+        {
+            if (!P.isFluid(i)) continue;
+            const double r = P.rho[i] / phases[P.phase[i]].rho0;
+            const bool finite = std::isfinite(P.x[i]) && std::isfinite(P.y[i])
+                             && std::isfinite(P.u[i]) && std::isfinite(P.v[i]) && std::isfinite(r);
+            const bool inside = P.x[i] >= xmin && P.x[i] <= xmax && P.y[i] >= ymin && P.y[i] <= ymax;
+            const bool sane = r >= densityMin_ && r <= densityMax_;
+            if (finite && inside && sane) continue;
+            std::ostringstream os;
+            os.precision(6);
+            os << "the run diverged at step " << d_.info.step + 1 << ", time " << d_.info.time + dt
+               << ": particle id " << P.id[i] << " (" << d_.phases[P.phase[i]].name << ") ";
+            if (!finite) os << "has a non-finite value (x " << P.x[i] << ", y " << P.y[i]
+                            << ", u " << P.u[i] << ", v " << P.v[i] << ", rho " << P.rho[i] << ")";
+            else if (!inside) os << "left the domain [" << xmin << ", " << xmax << "] x [" << ymin << ", " << ymax
+                                 << "] at (" << P.x[i] << ", " << P.y[i] << ")";
+            else os << "has density " << P.rho[i] << ", " << r << " x rho0, outside the sane range ["
+                    << densityMin_ << ", " << densityMax_ << "] x rho0";
+            os << ". Reduce maxCo/deltaT, raise artificialViscosity alpha, or check the walls. "
+                  "The last written time directory is the last good state.";
+            throw DivergenceError(os.str());
+        }
+    }
+}
+
 void SphSolver::integrate(double dt)
 {
     auto& P = d_.p;
     const double dtAvg = 0.5 * (d_.info.dt + dt);
     const bool dyn = models_.boundary->wallsIntegrateDensity();
     const bool xsph = models_.xsphEpsilon > 0.0;
-    const double xmin = d_.cells.xmin(), xmax = d_.cells.xmax();
-    const double ymin = d_.cells.ymin(), ymax = d_.cells.ymax();
-    const auto& phases = d_.phases.phases();
     const std::size_t n = P.size();
     const SpongeLayers& sponge = models_.sponge;
     const bool damp = sponge.active();
     #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n; ++i)
     {
-        if (P.kind[i] != 0)
+        if (!P.isFluid(i))
         {
             if (dyn) P.rho[i] += dtAvg * P.drho[i];
             continue;
@@ -259,44 +303,7 @@ void SphSolver::integrate(double dt)
     bodies_.advance(d_, d_.info.time, dt, dtAvg);
     models_.guard.apply(d_);
 
-    int failed = 0;
-    #pragma omp parallel for schedule(static) reduction(max : failed)
-    for (std::size_t i = 0; i < n; ++i)
-    {
-        if (P.kind[i] != 0) continue;
-        const double r = P.rho[i] / phases[P.phase[i]].rho0;
-        const bool ok = std::isfinite(P.x[i]) && std::isfinite(P.y[i]) && std::isfinite(P.u[i])
-                     && std::isfinite(P.v[i]) && P.x[i] >= xmin && P.x[i] <= xmax
-                     && P.y[i] >= ymin && P.y[i] <= ymax && r >= densityMin_ && r <= densityMax_;
-        if (!ok) failed = 1;
-    }
-    if (failed)
-    {
-        // report the first failing particle (serial, deterministic)
-        for (std::size_t i = 0; i < n; ++i)
-        {
-            if (P.kind[i] != 0) continue;
-            const double r = P.rho[i] / phases[P.phase[i]].rho0;
-            const bool finite = std::isfinite(P.x[i]) && std::isfinite(P.y[i])
-                             && std::isfinite(P.u[i]) && std::isfinite(P.v[i]) && std::isfinite(r);
-            const bool inside = P.x[i] >= xmin && P.x[i] <= xmax && P.y[i] >= ymin && P.y[i] <= ymax;
-            const bool sane = r >= densityMin_ && r <= densityMax_;
-            if (finite && inside && sane) continue;
-            std::ostringstream os;
-            os.precision(6);
-            os << "the run diverged at step " << d_.info.step + 1 << ", time " << d_.info.time + dt
-               << ": particle id " << P.id[i] << " (" << d_.phases[P.phase[i]].name << ") ";
-            if (!finite) os << "has a non-finite value (x " << P.x[i] << ", y " << P.y[i]
-                            << ", u " << P.u[i] << ", v " << P.v[i] << ", rho " << P.rho[i] << ")";
-            else if (!inside) os << "left the domain [" << xmin << ", " << xmax << "] x [" << ymin << ", " << ymax
-                                 << "] at (" << P.x[i] << ", " << P.y[i] << ")";
-            else os << "has density " << P.rho[i] << ", " << r << " x rho0, outside the sane range ["
-                    << densityMin_ << ", " << densityMax_ << "] x rho0";
-            os << ". Reduce maxCo/deltaT, raise artificialViscosity alpha, or check the walls. "
-                  "The last written time directory is the last good state.";
-            throw DivergenceError(os.str());
-        }
-    }
+    checkDivergence(dt);
     // the leapfrog kick of this step is dtAvg a^n (eq. 12): so is the walls' share
     d_.info.wallWork += dtAvg * d_.wallPower;
     d_.info.wallImpulse[0] += dtAvg * d_.wallForce[0];

@@ -70,6 +70,9 @@ class SphSolver
     bool laminar_ = false;   //!< a phase has nu > 0 (laminar viscosity in the pair loop)
 
     void setDomain();
+    //- DivergenceError naming the first fluid particle that is not finite,
+    //  left the domain or has an insane density after the step of size dt
+    void checkDivergence(double dt) const;
 
 public:
     SphSolver(ParticleSet particles, StateInfo info, SphSchemes schemes,

@@ -1,4 +1,4 @@
-// Tank W x H with a water layer of depth D (unit tests of solver/sph/geometry)
+// Tank W x H with a water layer of depth D (unit tests of solver/geometry)
 W = 1.0;   // tank width [m]
 H = 1.0;   // tank height [m]
 D = 0.6;   // water depth [m]

@@ -114,7 +114,7 @@ def matplotlib_pyplot():
     return plt
 
 
-# --- sloshing: linear forced-surge theory and the tank-frame checks (issue 4) ---------------
+# --- sloshing: linear forced-surge theory and the tank-frame checks ---------------
 
 def surge_displacement(t, A, omega, function="cos"):
     """Tank displacement X(t) = A cos(omega t) or A sin(omega t) of motion type
