@@ -24,6 +24,139 @@ struct Region
     std::vector<Vector2> points;
 };
 
+//- One region of the regions dictionary with its lattice points
+Region readRegion(const Dictionary& regionsDict, const std::string& name, const GmshGeometry& geometry,
+                  const PhaseProperties& phases, double dx, const std::optional<Vector2>& defaultOrigin)
+{
+    if (!regionsDict.isDict(name))
+        regionsDict.fatal(name, "expected a region sub-dictionary { surface ...; phase ...; }");
+    const Dictionary& rd = regionsDict.subDict(name);
+    rd.checkKeys({"surface", "phase", "freeSurface", "latticeOrigin"});
+    Region r;
+    r.name = name;
+    r.dict = &rd;
+    r.surface = rd.getOrDefault<std::string>("surface", name);
+    const std::string phaseName = rd.getOrDefault<std::string>("phase", name);
+    try
+    {
+        r.phase = phases.index(phaseName);
+    }
+    catch (const FatalError& e)
+    {
+        rd.fatal("phase", e.what());
+    }
+    try
+    {
+        r.polygon.emplace(geometry.surface(r.surface));
+    }
+    catch (const FatalError& e)
+    {
+        rd.fatal("surface", e.what());
+    }
+    const std::optional<Vector2> origin =
+        rd.found("latticeOrigin") ? std::optional<Vector2>(rd.get<Vector2>("latticeOrigin")) : defaultOrigin;
+    r.points = seedLattice(*r.polygon, dx, origin);
+    if (r.points.empty())
+    {
+        char buf[64];
+        std::snprintf(buf, sizeof buf, "%g", dx);
+        rd.fatal("surface", "no lattice node falls inside physical surface '" + r.surface
+                 + "' (particle spacing " + buf + " too large for it?)");
+    }
+    return r;
+}
+
+//- FatalError if a particle of one region lies inside the surface of another
+void checkNoOverlap(const std::vector<Region>& regions, const Dictionary& regionsDict)
+{
+    for (std::size_t a = 0; a < regions.size(); ++a)
+        for (std::size_t b = 0; b < regions.size(); ++b)
+        {
+            if (a == b) continue;
+            std::size_t n = 0;
+            for (const auto& p : regions[a].points) n += regions[b].polygon->contains(p);
+            if (n > 0)
+                regionsDict.fatal(regions[a].name, "regions '" + regions[a].name + "' and '" + regions[b].name
+                                  + "' overlap: " + std::to_string(n) + " particles of '" + regions[a].name
+                                  + "' lie inside physical surface '" + regions[b].surface
+                                  + "'; the surfaces of two regions must not overlap");
+        }
+}
+
+//- The regions' hydrostatic columns: the weight above a point
+class WeightAbove
+{
+public:
+    WeightAbove(const std::vector<Region>& regions, const PhaseProperties& phases, double gz)
+    :
+        regions_(regions),
+        phases_(phases),
+        gz_(gz)
+    {
+        for (const auto& r : regions)
+            tops_.push_back(r.dict->found("freeSurface") ? std::optional<double>(r.dict->get<double>("freeSurface"))
+                                                         : std::nullopt);
+    }
+
+    //- The freeSurface of region q, if given
+    const std::optional<double>& top(std::size_t q) const { return tops_[q]; }
+
+    //- gz * sum_R rho0_R * (length of R's inside intervals above y on the line x)
+    double operator()(double x, double y, std::size_t own) const
+    {
+        double w = 0.0;
+        for (std::size_t q = 0; q < regions_.size(); ++q)
+        {
+            const double rg = phases_[std::size_t(regions_[q].phase)].rho0 * gz_;
+            if (tops_[q])
+            {
+                // filled from below up to freeSurface where the line meets the region;
+                // its own particles above freeSurface get p < chi (linear, as given)
+                if (q == own || (*tops_[q] > y && !regions_[q].polygon->verticalCrossings(x).empty()))
+                    w += rg * (*tops_[q] - y);
+                continue;
+            }
+            const auto ys = regions_[q].polygon->verticalCrossings(x);
+            for (std::size_t k = 0; k + 1 < ys.size(); k += 2)
+                if (ys[k + 1] > y) w += rg * (ys[k + 1] - std::max(ys[k], y));
+        }
+        return w;
+    }
+
+private:
+    const std::vector<Region>& regions_;
+    const PhaseProperties& phases_;
+    double gz_;
+    std::vector<std::optional<double>> tops_;
+};
+
+//- The particles of region ri appended to fluid, with their hydrostatic
+//  state; returns the region's summary
+SeedRegionSummary seedRegion(const std::vector<Region>& regions, std::size_t ri, const PhaseProperties& phases,
+                             const WeightAbove& weightAbove, bool hydrostatic, double dx, ParticleSet& fluid)
+{
+    const auto& r = regions[ri];
+    const Phase& ph = phases[std::size_t(r.phase)];
+    SeedRegionSummary s;
+    s.name = r.name;
+    s.surface = r.surface;
+    s.phase = ph.name;
+    s.freeSurface = weightAbove.top(ri) ? *weightAbove.top(ri) : r.polygon->bounds().max[1];
+    s.surfaceArea = r.polygon->area();
+    for (const auto& p : r.points)
+    {
+        const double pressure = hydrostatic ? ph.chi + weightAbove(p[0], p[1], ri) : ph.chi;
+        const double rho = hydrostatic ? ph.density(pressure) : ph.rho0;
+        const double m = rho * dx * dx;
+        const std::size_t i = fluid.push(p[0], p[1], m, rho, ParticleKind::fluid, r.phase);
+        fluid.p[i] = pressure;
+        s.mass += m;
+    }
+    s.nParticles = r.points.size();
+    s.latticeArea = double(s.nParticles) * dx * dx;
+    return s;
+}
+
 } // namespace
 
 
@@ -43,109 +176,16 @@ FluidSeedResult seedFluid(const Dictionary& seedDict, const std::filesystem::pat
     // 1. lattice points of every region
     std::vector<Region> regions;
     for (const auto& name : names)
-    {
-        if (!regionsDict.isDict(name))
-            regionsDict.fatal(name, "expected a region sub-dictionary { surface ...; phase ...; }");
-        const Dictionary& rd = regionsDict.subDict(name);
-        rd.checkKeys({"surface", "phase", "freeSurface", "latticeOrigin"});
-        Region r;
-        r.name = name;
-        r.dict = &rd;
-        r.surface = rd.getOrDefault<std::string>("surface", name);
-        const std::string phaseName = rd.getOrDefault<std::string>("phase", name);
-        try
-        {
-            r.phase = phases.index(phaseName);
-        }
-        catch (const FatalError& e)
-        {
-            rd.fatal("phase", e.what());
-        }
-        try
-        {
-            r.polygon.emplace(geometry.surface(r.surface));
-        }
-        catch (const FatalError& e)
-        {
-            rd.fatal("surface", e.what());
-        }
-        const std::optional<Vector2> origin =
-            rd.found("latticeOrigin") ? std::optional<Vector2>(rd.get<Vector2>("latticeOrigin")) : defaultOrigin;
-        r.points = seedLattice(*r.polygon, dx, origin);
-        if (r.points.empty())
-        {
-            char buf[64];
-            std::snprintf(buf, sizeof buf, "%g", dx);
-            rd.fatal("surface", "no lattice node falls inside physical surface '" + r.surface
-                     + "' (particle spacing " + buf + " too large for it?)");
-        }
-        regions.push_back(std::move(r));
-    }
+        regions.push_back(readRegion(regionsDict, name, geometry, phases, dx, defaultOrigin));
 
     // 2. regions must not overlap
-    for (std::size_t a = 0; a < regions.size(); ++a)
-        for (std::size_t b = 0; b < regions.size(); ++b)
-        {
-            if (a == b) continue;
-            std::size_t n = 0;
-            for (const auto& p : regions[a].points) n += regions[b].polygon->contains(p);
-            if (n > 0)
-                regionsDict.fatal(regions[a].name, "regions '" + regions[a].name + "' and '" + regions[b].name
-                                  + "' overlap: " + std::to_string(n) + " particles of '" + regions[a].name
-                                  + "' lie inside physical surface '" + regions[b].surface
-                                  + "'; the surfaces of two regions must not overlap");
-        }
+    checkNoOverlap(regions, regionsDict);
 
     // 3. particles with their hydrostatic state: the weight of the column above
     FluidSeedResult res;
-    const double gz = -gravity[1];
-    std::vector<std::optional<double>> tops;
-    for (const auto& r : regions)
-        tops.push_back(r.dict->found("freeSurface") ? std::optional<double>(r.dict->get<double>("freeSurface"))
-                                                    : std::nullopt);
-    // gz * sum_R rho0_R * (length of R's inside intervals above y on the line x)
-    const auto weightAbove = [&](double x, double y, std::size_t own) {
-        double w = 0.0;
-        for (std::size_t q = 0; q < regions.size(); ++q)
-        {
-            const double rg = phases[std::size_t(regions[q].phase)].rho0 * gz;
-            if (tops[q])
-            {
-                // filled from below up to freeSurface where the line meets the region;
-                // its own particles above freeSurface get p < chi (linear, as given)
-                if (q == own || (*tops[q] > y && !regions[q].polygon->verticalCrossings(x).empty()))
-                    w += rg * (*tops[q] - y);
-                continue;
-            }
-            const auto ys = regions[q].polygon->verticalCrossings(x);
-            for (std::size_t k = 0; k + 1 < ys.size(); k += 2)
-                if (ys[k + 1] > y) w += rg * (ys[k + 1] - std::max(ys[k], y));
-        }
-        return w;
-    };
+    const WeightAbove weightAbove(regions, phases, -gravity[1]);
     for (std::size_t ri = 0; ri < regions.size(); ++ri)
-    {
-        const auto& r = regions[ri];
-        const Phase& ph = phases[std::size_t(r.phase)];
-        SeedRegionSummary s;
-        s.name = r.name;
-        s.surface = r.surface;
-        s.phase = ph.name;
-        s.freeSurface = tops[ri] ? *tops[ri] : r.polygon->bounds().max[1];
-        s.surfaceArea = r.polygon->area();
-        for (const auto& p : r.points)
-        {
-            const double pressure = hydrostatic ? ph.chi + weightAbove(p[0], p[1], ri) : ph.chi;
-            const double rho = hydrostatic ? ph.density(pressure) : ph.rho0;
-            const double m = rho * dx * dx;
-            const std::size_t i = res.fluid.push(p[0], p[1], m, rho, ParticleKind::fluid, r.phase);
-            res.fluid.p[i] = pressure;
-            s.mass += m;
-        }
-        s.nParticles = r.points.size();
-        s.latticeArea = double(s.nParticles) * dx * dx;
-        res.regions.push_back(s);
-    }
+        res.regions.push_back(seedRegion(regions, ri, phases, weightAbove, hydrostatic, dx, res.fluid));
     return res;
 }
 

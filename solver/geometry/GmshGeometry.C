@@ -174,6 +174,217 @@ std::vector<std::vector<std::size_t>> chainEdges(const std::vector<Edge>& edges,
     return chains;
 }
 
+//- Open the file; CAD input is meshed in 1D only: surfaces are read through
+//  their boundary curves
+void openGeometry(const std::filesystem::path& path, bool isCad, double meshSize)
+{
+    gmsh::open(path.string());
+    if (isCad)
+    {
+        if (meshSize > 0.0)
+        {
+            gmsh::option::setNumber("Mesh.MeshSizeMax", meshSize);
+            gmsh::option::setNumber("Mesh.MeshSizeFromPoints", 0);
+            gmsh::option::setNumber("Mesh.MeshSizeFromCurvature", 0);
+        }
+        gmsh::model::mesh::generate(1);
+    }
+}
+
+//- The model's nodes, merged by position
+struct MeshNodes
+{
+    PointMerger merger;
+    std::map<std::size_t, std::size_t> idOf;   // gmsh node tag -> merged id
+};
+
+MeshNodes readNodes(const std::string& fileName)
+{
+    std::vector<std::size_t> nodeTags;
+    std::vector<double> coord, pcoord;
+    gmsh::model::mesh::getNodes(nodeTags, coord, pcoord, -1, -1, false, false);
+    if (nodeTags.empty()) throw FatalError(fileName + ": the geometry has no mesh nodes (no curves?)");
+    BoundingBox box;
+    double zmin = coord[2], zmax = coord[2];
+    for (std::size_t i = 0; i < nodeTags.size(); ++i)
+    {
+        box.add({coord[3 * i], coord[3 * i + 1]});
+        zmin = std::min(zmin, coord[3 * i + 2]);
+        zmax = std::max(zmax, coord[3 * i + 2]);
+    }
+    const double scale = std::max(box.diagonal(), 1e-300);
+    if (zmax - zmin > 1e-9 * scale)
+    {
+        std::ostringstream os;
+        os << fileName << ": the geometry is not planar (z from " << zmin << " to " << zmax
+           << "); twoPhaseSph is 2D and needs geometry in a plane z = const";
+        throw FatalError(os.str());
+    }
+    MeshNodes nodes{PointMerger(1e-9 * scale), {}};
+    for (std::size_t i = 0; i < nodeTags.size(); ++i)
+        nodes.idOf[nodeTags[i]] = nodes.merger.id({coord[3 * i], coord[3 * i + 1]});
+    return nodes;
+}
+
+//- Primary-node edges of the elements of one entity; returns the number of
+//  elements of dimension dim
+std::size_t entityEdges(const MeshNodes& nodes, int dim, int tag, std::vector<Edge>& out)
+{
+    std::vector<int> types;
+    std::vector<std::vector<std::size_t>> elemTags, elemNodes;
+    gmsh::model::mesh::getElements(types, elemTags, elemNodes, dim, tag);
+    std::size_t n = 0;
+    for (std::size_t t = 0; t < types.size(); ++t)
+    {
+        std::string name;
+        int edim = 0, order = 0, numNodes = 0, numPrimary = 0;
+        std::vector<double> local;
+        gmsh::model::mesh::getElementProperties(types[t], name, edim, order, numNodes, local, numPrimary);
+        if (edim != dim || numNodes <= 0) continue;
+        const std::size_t ne = elemNodes[t].size() / std::size_t(numNodes);
+        for (std::size_t e = 0; e < ne; ++e)
+        {
+            const std::size_t* elem = &elemNodes[t][e * std::size_t(numNodes)];
+            const int nEdges = dim == 1 ? 1 : numPrimary;
+            for (int k = 0; k < nEdges; ++k)
+            {
+                const std::size_t a = nodes.idOf.at(elem[k]);
+                const std::size_t b = nodes.idOf.at(elem[(k + 1) % numPrimary]);
+                if (a != b) out.emplace_back(a, b);
+            }
+            ++n;
+        }
+    }
+    return n;
+}
+
+std::vector<Polyline> toPolylines(const MeshNodes& nodes, const std::vector<std::vector<std::size_t>>& chains,
+                                  const std::vector<bool>& closed)
+{
+    std::vector<Polyline> lines;
+    for (std::size_t c = 0; c < chains.size(); ++c)
+    {
+        Polyline l;
+        l.closed = closed[c];
+        for (const auto k : chains[c]) l.points.push_back(nodes.merger.point(k));
+        lines.push_back(std::move(l));
+    }
+    return lines;
+}
+
+//- Edges of the surfaces that occur an odd number of times: their boundary.
+//  A surface's edges come from its bounding curves, or from its 2D elements
+//  where those curves carry no elements.
+std::vector<Edge> surfaceBoundaryEdges(const std::string& fileName, const MeshNodes& nodes, const std::string& name,
+                                       const std::vector<int>& tags)
+{
+    std::map<Edge, std::pair<int, Edge>> count;   // undirected key -> (count, first directed)
+    for (const int tag : tags)
+    {
+        std::vector<Edge> edges;
+        bool curvesOk = true;
+        gmsh::vectorpair bnd;
+        gmsh::model::getBoundary({{2, tag}}, bnd, false, false, false);
+        if (bnd.empty()) curvesOk = false;
+        for (const auto& [d, c] : bnd)
+            if (d != 1 || entityEdges(nodes, 1, std::abs(c), edges) == 0) curvesOk = false;
+        if (!curvesOk)
+        {
+            edges.clear();
+            if (entityEdges(nodes, 2, tag, edges) == 0)
+                throw FatalError(fileName + ": physical surface '" + name + "': surface " + std::to_string(tag)
+                                 + " has neither 2D elements nor meshed boundary curves");
+        }
+        for (const auto& e : edges)
+        {
+            const Edge k{std::min(e.first, e.second), std::max(e.first, e.second)};
+            auto it = count.find(k);
+            if (it == count.end()) count.emplace(k, std::make_pair(1, e));
+            else ++it->second.first;
+        }
+    }
+    std::vector<Edge> boundary;
+    for (const auto& [k, ce] : count)
+        if (ce.first % 2 == 1) boundary.push_back(ce.second);
+    return boundary;
+}
+
+//- Closed loops bounding the surfaces (FatalError if a loop is open)
+std::vector<Polyline> surfaceLoops(const std::string& fileName, const MeshNodes& nodes, const std::string& name,
+                                   const std::vector<int>& tags)
+{
+    const std::vector<Edge> boundary = surfaceBoundaryEdges(fileName, nodes, name, tags);
+    std::vector<bool> closed;
+    const auto chains = chainEdges(boundary, closed);
+    for (std::size_t c = 0; c < chains.size(); ++c)
+        if (!closed[c])
+            throw FatalError(fileName + ": physical surface '" + name + "': its boundary is not closed near ("
+                             + std::to_string(nodes.merger.point(chains[c].front())[0]) + " "
+                             + std::to_string(nodes.merger.point(chains[c].front())[1]) + ")");
+    if (chains.empty())
+        throw FatalError(fileName + ": physical surface '" + name + "' has no boundary");
+    return toPolylines(nodes, chains, closed);
+}
+
+std::vector<Polyline> curvePolylines(const MeshNodes& nodes, const std::vector<int>& tags)
+{
+    std::vector<Edge> edges;
+    for (const int tag : tags) entityEdges(nodes, 1, std::abs(tag), edges);
+    std::vector<bool> closed;
+    const auto chains = chainEdges(edges, closed);
+    return toPolylines(nodes, chains, closed);
+}
+
+using NamedPolylines = std::map<std::string, std::vector<Polyline>>;
+
+//- The physical surfaces and curves by name; returns false if the model has
+//  no physical group at all
+bool readPhysicalGroups(const std::string& fileName, const MeshNodes& nodes, NamedPolylines& surfaces,
+                        NamedPolylines& curves)
+{
+    gmsh::vectorpair groups;
+    gmsh::model::getPhysicalGroups(groups);
+    for (const auto& [dim, tag] : groups)
+    {
+        if (dim != 1 && dim != 2) continue;
+        std::string name;
+        gmsh::model::getPhysicalName(dim, tag, name);
+        if (name.empty()) name = std::to_string(tag);
+        std::vector<int> tags;
+        gmsh::model::getEntitiesForPhysicalGroup(dim, tag, tags);
+        if (dim == 2) surfaces[name] = surfaceLoops(fileName, nodes, name, tags);
+        else
+        {
+            auto lines = curvePolylines(nodes, tags);
+            if (lines.empty())
+                throw FatalError(fileName + ": physical curve '" + name + "' has no 1D elements");
+            curves[name] = std::move(lines);
+        }
+    }
+    return !groups.empty();
+}
+
+//- Without physical groups (typical of meshio conversions): all surfaces as
+//  "all" with their boundary as the curve "boundary", all curves as "all"
+void readAllEntities(const std::string& fileName, const MeshNodes& nodes, NamedPolylines& surfaces,
+                     NamedPolylines& curves)
+{
+    gmsh::vectorpair ents;
+    std::vector<int> tags;
+    gmsh::model::getEntities(ents, 2);
+    for (const auto& e : ents) tags.push_back(e.second);
+    if (!tags.empty())
+    {
+        surfaces["all"] = surfaceLoops(fileName, nodes, "all", tags);
+        curves["boundary"] = surfaces["all"];
+    }
+    ents.clear();
+    tags.clear();
+    gmsh::model::getEntities(ents, 1);
+    for (const auto& e : ents) tags.push_back(e.second);
+    auto lines = curvePolylines(nodes, tags);
+    if (!lines.empty()) curves["all"] = std::move(lines);
+}
 
 } // namespace
 
@@ -231,173 +442,10 @@ void GmshGeometry::load(const std::filesystem::path& path, bool isCad, double me
     GmshSession session(verbose);
     try
     {
-        gmsh::open(path.string());
-        if (isCad)
-        {
-            if (meshSize > 0.0)
-            {
-                gmsh::option::setNumber("Mesh.MeshSizeMax", meshSize);
-                gmsh::option::setNumber("Mesh.MeshSizeFromPoints", 0);
-                gmsh::option::setNumber("Mesh.MeshSizeFromCurvature", 0);
-            }
-            gmsh::model::mesh::generate(1);
-        }
-
-        // all nodes, merged by position
-        std::vector<std::size_t> nodeTags;
-        std::vector<double> coord, pcoord;
-        gmsh::model::mesh::getNodes(nodeTags, coord, pcoord, -1, -1, false, false);
-        if (nodeTags.empty()) throw FatalError(fileName + ": the geometry has no mesh nodes (no curves?)");
-        BoundingBox box;
-        double zmin = coord[2], zmax = coord[2];
-        for (std::size_t i = 0; i < nodeTags.size(); ++i)
-        {
-            box.add({coord[3 * i], coord[3 * i + 1]});
-            zmin = std::min(zmin, coord[3 * i + 2]);
-            zmax = std::max(zmax, coord[3 * i + 2]);
-        }
-        const double scale = std::max(box.diagonal(), 1e-300);
-        if (zmax - zmin > 1e-9 * scale)
-        {
-            std::ostringstream os;
-            os << fileName << ": the geometry is not planar (z from " << zmin << " to " << zmax
-               << "); twoPhaseSph is 2D and needs geometry in a plane z = const";
-            throw FatalError(os.str());
-        }
-        PointMerger merger(1e-9 * scale);
-        std::map<std::size_t, std::size_t> idOf;   // gmsh node tag -> merged id
-        for (std::size_t i = 0; i < nodeTags.size(); ++i)
-            idOf[nodeTags[i]] = merger.id({coord[3 * i], coord[3 * i + 1]});
-
-        // primary-node edges of the elements of one entity
-        auto entityEdges = [&](int dim, int tag, std::vector<Edge>& out) {
-            std::vector<int> types;
-            std::vector<std::vector<std::size_t>> elemTags, elemNodes;
-            gmsh::model::mesh::getElements(types, elemTags, elemNodes, dim, tag);
-            std::size_t n = 0;
-            for (std::size_t t = 0; t < types.size(); ++t)
-            {
-                std::string name;
-                int edim = 0, order = 0, numNodes = 0, numPrimary = 0;
-                std::vector<double> local;
-                gmsh::model::mesh::getElementProperties(types[t], name, edim, order, numNodes, local, numPrimary);
-                if (edim != dim || numNodes <= 0) continue;
-                const std::size_t ne = elemNodes[t].size() / std::size_t(numNodes);
-                for (std::size_t e = 0; e < ne; ++e)
-                {
-                    const std::size_t* nodes = &elemNodes[t][e * std::size_t(numNodes)];
-                    const int nEdges = dim == 1 ? 1 : numPrimary;
-                    for (int k = 0; k < nEdges; ++k)
-                    {
-                        const std::size_t a = idOf.at(nodes[k]);
-                        const std::size_t b = idOf.at(nodes[(k + 1) % numPrimary]);
-                        if (a != b) out.emplace_back(a, b);
-                    }
-                    ++n;
-                }
-            }
-            return n;
-        };
-
-        auto toPolylines = [&](const std::vector<std::vector<std::size_t>>& chains, const std::vector<bool>& closed) {
-            std::vector<Polyline> lines;
-            for (std::size_t c = 0; c < chains.size(); ++c)
-            {
-                Polyline l;
-                l.closed = closed[c];
-                for (const auto k : chains[c]) l.points.push_back(merger.point(k));
-                lines.push_back(std::move(l));
-            }
-            return lines;
-        };
-
-        auto surfaceLoops = [&](const std::string& name, const std::vector<int>& tags) {
-            // boundary edges: edges that occur an odd number of times
-            std::map<Edge, std::pair<int, Edge>> count;   // undirected key -> (count, first directed)
-            for (const int tag : tags)
-            {
-                std::vector<Edge> edges;
-                bool curvesOk = true;
-                gmsh::vectorpair bnd;
-                gmsh::model::getBoundary({{2, tag}}, bnd, false, false, false);
-                if (bnd.empty()) curvesOk = false;
-                for (const auto& [d, c] : bnd)
-                    if (d != 1 || entityEdges(1, std::abs(c), edges) == 0) curvesOk = false;
-                if (!curvesOk)
-                {
-                    edges.clear();
-                    if (entityEdges(2, tag, edges) == 0)
-                        throw FatalError(fileName + ": physical surface '" + name + "': surface " + std::to_string(tag)
-                                         + " has neither 2D elements nor meshed boundary curves");
-                }
-                for (const auto& e : edges)
-                {
-                    const Edge k{std::min(e.first, e.second), std::max(e.first, e.second)};
-                    auto it = count.find(k);
-                    if (it == count.end()) count.emplace(k, std::make_pair(1, e));
-                    else ++it->second.first;
-                }
-            }
-            std::vector<Edge> boundary;
-            for (const auto& [k, ce] : count)
-                if (ce.first % 2 == 1) boundary.push_back(ce.second);
-            std::vector<bool> closed;
-            const auto chains = chainEdges(boundary, closed);
-            for (std::size_t c = 0; c < chains.size(); ++c)
-                if (!closed[c])
-                    throw FatalError(fileName + ": physical surface '" + name + "': its boundary is not closed near ("
-                                     + std::to_string(merger.point(chains[c].front())[0]) + " "
-                                     + std::to_string(merger.point(chains[c].front())[1]) + ")");
-            if (chains.empty())
-                throw FatalError(fileName + ": physical surface '" + name + "' has no boundary");
-            return toPolylines(chains, closed);
-        };
-
-        auto curvePolylines = [&](const std::vector<int>& tags) {
-            std::vector<Edge> edges;
-            for (const int tag : tags) entityEdges(1, std::abs(tag), edges);
-            std::vector<bool> closed;
-            const auto chains = chainEdges(edges, closed);
-            return toPolylines(chains, closed);
-        };
-
-        gmsh::vectorpair groups;
-        gmsh::model::getPhysicalGroups(groups);
-        for (const auto& [dim, tag] : groups)
-        {
-            if (dim != 1 && dim != 2) continue;
-            std::string name;
-            gmsh::model::getPhysicalName(dim, tag, name);
-            if (name.empty()) name = std::to_string(tag);
-            std::vector<int> tags;
-            gmsh::model::getEntitiesForPhysicalGroup(dim, tag, tags);
-            if (dim == 2) surfaces_[name] = surfaceLoops(name, tags);
-            else
-            {
-                auto lines = curvePolylines(tags);
-                if (lines.empty())
-                    throw FatalError(fileName + ": physical curve '" + name + "' has no 1D elements");
-                curves_[name] = std::move(lines);
-            }
-        }
-        if (groups.empty())
-        {
-            gmsh::vectorpair ents;
-            std::vector<int> tags;
-            gmsh::model::getEntities(ents, 2);
-            for (const auto& e : ents) tags.push_back(e.second);
-            if (!tags.empty())
-            {
-                surfaces_["all"] = surfaceLoops("all", tags);
-                curves_["boundary"] = surfaces_["all"];
-            }
-            ents.clear();
-            tags.clear();
-            gmsh::model::getEntities(ents, 1);
-            for (const auto& e : ents) tags.push_back(e.second);
-            auto lines = curvePolylines(tags);
-            if (!lines.empty()) curves_["all"] = std::move(lines);
-        }
+        openGeometry(path, isCad, meshSize);
+        const MeshNodes nodes = readNodes(fileName);
+        if (!readPhysicalGroups(fileName, nodes, surfaces_, curves_))
+            readAllEntities(fileName, nodes, surfaces_, curves_);
     }
     catch (const FatalError&)
     {

@@ -75,26 +75,9 @@ void sampleRun(const std::vector<Vector2>& pts, bool closedRun, double dx, int l
     }
 }
 
-} // namespace
-
-
-WallLayerGenerator::WallLayerGenerator(double dx, int nLayers, double cornerAngleDeg)
-:
-    dx_(dx),
-    nLayers_(nLayers),
-    cornerAngle_(cornerAngleDeg * std::numbers::pi / 180.0)
+//- The usable input curves, simplified, with their solid side
+std::vector<Curve> prepareCurves(const std::vector<Polyline>& input, FluidSide side, double scale)
 {
-    if (!(dx > 0.0)) throw FatalError("WallLayerGenerator: particle spacing must be positive");
-    if (nLayers < 1) throw FatalError("WallLayerGenerator: at least one layer is needed");
-}
-
-
-std::vector<WallParticle> WallLayerGenerator::generate(const std::vector<Polyline>& input, FluidSide side) const
-{
-    const double scale = std::max(boundingBox(input).diagonal(), dx_);
-    const double rightAngleTol = 1e-6;
-
-    // 1. prepare the curves
     std::vector<Curve> curves;
     for (const auto& in : input)
     {
@@ -125,127 +108,144 @@ std::vector<WallParticle> WallLayerGenerator::generate(const std::vector<Polylin
         }
         curves.push_back(std::move(c));
     }
-    if (curves.empty()) return {};
+    return curves;
+}
 
-    // 2. candidates
-    std::vector<Candidate> cand;
-    for (const auto& c : curves)
+//- Smooth runs: lists of consecutive vertices between corners; closedRun:
+//  the curve has no corner and is one closed run
+std::vector<std::vector<std::size_t>> smoothRuns(const Curve& c, double cornerAngle, bool& closedRun)
+{
+    const std::size_t nV = c.nVert(), nS = c.nSeg();
+    std::vector<bool> corner(nV, false);
+    for (std::size_t v = 0; v < nV; ++v)
+        corner[v] = (!c.line.closed && (v == 0 || v + 1 == nV)) || std::abs(c.turn(v)) > cornerAngle;
+
+    std::vector<std::vector<std::size_t>> runs;
+    closedRun = false;
+    const auto firstCorner = std::find(corner.begin(), corner.end(), true);
+    if (firstCorner == corner.end())
     {
-        const std::size_t nV = c.nVert(), nS = c.nSeg();
-        std::vector<bool> corner(nV, false);
-        for (std::size_t v = 0; v < nV; ++v)
-            corner[v] = (!c.line.closed && (v == 0 || v + 1 == nV)) || std::abs(c.turn(v)) > cornerAngle_;
-
-        // smooth runs: lists of consecutive vertices between corners
-        std::vector<std::vector<std::size_t>> runs;
-        bool closedRun = false;
-        const auto firstCorner = std::find(corner.begin(), corner.end(), true);
-        if (firstCorner == corner.end())
+        std::vector<std::size_t> all(nV);
+        for (std::size_t v = 0; v < nV; ++v) all[v] = v;
+        runs.push_back(all);
+        closedRun = true;
+    }
+    else
+    {
+        const std::size_t v0 = std::size_t(firstCorner - corner.begin());
+        std::vector<std::size_t> run{v0};
+        for (std::size_t k = 1; k <= nS; ++k)
         {
-            std::vector<std::size_t> all(nV);
-            for (std::size_t v = 0; v < nV; ++v) all[v] = v;
-            runs.push_back(all);
-            closedRun = true;
-        }
-        else
-        {
-            const std::size_t v0 = std::size_t(firstCorner - corner.begin());
-            std::vector<std::size_t> run{v0};
-            for (std::size_t k = 1; k <= nS; ++k)
+            const std::size_t v = (v0 + k) % nV;
+            run.push_back(v);
+            if (corner[v])
             {
-                const std::size_t v = (v0 + k) % nV;
-                run.push_back(v);
-                if (corner[v])
-                {
-                    runs.push_back(run);
-                    run = {v};
-                }
-            }
-        }
-
-        for (int k = 0; k < nLayers_; ++k)
-        {
-            const double d = (k + 0.5) * dx_;
-            for (const auto& run : runs)
-            {
-                std::vector<Vector2> off;
-                const std::size_t m = run.size();
-                for (std::size_t i = 0; i < m; ++i)
-                {
-                    const std::size_t v = run[i];
-                    const std::size_t segIn = (v + nS - 1) % nS, segOut = v % nS;
-                    const bool atStart = !closedRun && i == 0;
-                    const bool atEnd = !closedRun && i + 1 == m;
-                    Vector2 n;
-                    if (atStart) n = c.ns[segOut];
-                    else if (atEnd) n = c.ns[segIn];
-                    else
-                    {
-                        const Vector2 sum = c.ns[segIn] + c.ns[segOut];
-                        n = (1.0 / (1.0 + dot(c.ns[segIn], c.ns[segOut]))) * sum;   // miter
-                    }
-                    off.push_back(c.line.points[v] + d * n);
-                }
-                sampleRun(off, closedRun, dx_, k, cand);
-            }
-        }
-
-        // gap corners
-        for (std::size_t v = 0; v < nV; ++v)
-        {
-            if (!c.line.closed && (v == 0 || v + 1 == nV)) continue;
-            const double th = c.turn(v);
-            if (std::abs(th) <= cornerAngle_ || c.solidSign * th >= 0.0) continue;   // smooth or overlapping
-            const Vector2& V = c.line.points[v];
-            const Vector2& nIn = c.ns[(v + nS - 1) % nS];
-            const Vector2& nOut = c.ns[v % nS];
-            if (std::abs(std::abs(th) - 0.5 * std::numbers::pi) < rightAngleTol)
-            {
-                for (int i = 0; i < nLayers_; ++i)
-                    for (int j = 0; j < nLayers_; ++j)
-                        cand.push_back({V + ((i + 0.5) * dx_) * nIn + ((j + 0.5) * dx_) * nOut, std::max(i, j)});
-            }
-            else
-            {
-                for (int k = 0; k < nLayers_; ++k)
-                {
-                    const double d = (k + 0.5) * dx_;
-                    const long n = std::lround(d * std::abs(th) / dx_);
-                    for (long j = 0; j < n; ++j)
-                        cand.push_back({V + d * rotated(nIn, th * (double(j) + 0.5) / double(n)), k});
-                }
+                runs.push_back(run);
+                run = {v};
             }
         }
     }
-    std::stable_sort(cand.begin(), cand.end(), [](const Candidate& a, const Candidate& b) { return a.layer < b.layer; });
+    return runs;
+}
 
-    // 3. filter and finish
+//- Samples of the offset runs, layer by layer
+void offsetRunCandidates(const Curve& c, const std::vector<std::vector<std::size_t>>& runs, bool closedRun, double dx,
+                         int nLayers, std::vector<Candidate>& cand)
+{
+    const std::size_t nS = c.nSeg();
+    for (int k = 0; k < nLayers; ++k)
+    {
+        const double d = (k + 0.5) * dx;
+        for (const auto& run : runs)
+        {
+            std::vector<Vector2> off;
+            const std::size_t m = run.size();
+            for (std::size_t i = 0; i < m; ++i)
+            {
+                const std::size_t v = run[i];
+                const std::size_t segIn = (v + nS - 1) % nS, segOut = v % nS;
+                const bool atStart = !closedRun && i == 0;
+                const bool atEnd = !closedRun && i + 1 == m;
+                Vector2 n;
+                if (atStart) n = c.ns[segOut];
+                else if (atEnd) n = c.ns[segIn];
+                else
+                {
+                    const Vector2 sum = c.ns[segIn] + c.ns[segOut];
+                    n = (1.0 / (1.0 + dot(c.ns[segIn], c.ns[segOut]))) * sum;   // miter
+                }
+                off.push_back(c.line.points[v] + d * n);
+            }
+            sampleRun(off, closedRun, dx, k, cand);
+        }
+    }
+}
+
+//- Fill the gaps the offset runs open at corners convex from the solid side
+void gapCornerCandidates(const Curve& c, double dx, int nLayers, double cornerAngle, std::vector<Candidate>& cand)
+{
+    const double rightAngleTol = 1e-6;
+    const std::size_t nV = c.nVert(), nS = c.nSeg();
+    for (std::size_t v = 0; v < nV; ++v)
+    {
+        if (!c.line.closed && (v == 0 || v + 1 == nV)) continue;
+        const double th = c.turn(v);
+        if (std::abs(th) <= cornerAngle || c.solidSign * th >= 0.0) continue;   // smooth or overlapping
+        const Vector2& V = c.line.points[v];
+        const Vector2& nIn = c.ns[(v + nS - 1) % nS];
+        const Vector2& nOut = c.ns[v % nS];
+        if (std::abs(std::abs(th) - 0.5 * std::numbers::pi) < rightAngleTol)
+        {
+            for (int i = 0; i < nLayers; ++i)
+                for (int j = 0; j < nLayers; ++j)
+                    cand.push_back({V + ((i + 0.5) * dx) * nIn + ((j + 0.5) * dx) * nOut, std::max(i, j)});
+        }
+        else
+        {
+            for (int k = 0; k < nLayers; ++k)
+            {
+                const double d = (k + 0.5) * dx;
+                const long n = std::lround(d * std::abs(th) / dx);
+                for (long j = 0; j < n; ++j)
+                    cand.push_back({V + d * rotated(nIn, th * (double(j) + 0.5) / double(n)), k});
+            }
+        }
+    }
+}
+
+//- Whether p lies on the solid side of the curve feature closest to it
+bool onSolidSide(const std::vector<Curve>& curves, const Vector2& p, const SegmentIndex::Hit& h)
+{
+    const Curve& c = curves[h.line];
+    const std::size_t nS = c.nSeg();
+    if (h.tRaw > 0.0 && h.tRaw < 1.0) return c.solidSign * cross(c.t[h.segment], p - h.point) > 0.0;
+    // closest feature is a vertex
+    const bool atStart = h.tRaw <= 0.0;
+    const std::size_t v = atStart ? h.segment : (h.segment + 1) % c.nVert();
+    const bool hasPrev = c.line.closed || v > 0;
+    const bool hasNext = c.line.closed || v + 1 < c.nVert();
+    if (hasPrev && hasNext)
+        return dot(p - c.line.points[v], c.ns[(v + nS - 1) % nS] + c.ns[v % nS]) > 0.0;
+    return c.solidSign * cross(c.t[h.segment], p - h.point) > 0.0;
+}
+
+//- The candidates (sorted by layer) kept: far enough from the curves, on the
+//  solid side, not closer than dx/2 to one kept before
+std::vector<WallParticle> filterCandidates(const std::vector<Curve>& curves, const std::vector<Candidate>& cand,
+                                           double dx, int nLayers)
+{
     std::vector<Polyline> lines;
     for (const auto& c : curves) lines.push_back(c.line);
-    const SegmentIndex index(lines, nLayers_ * dx_);
-
-    auto onSolidSide = [&](const Vector2& p, const SegmentIndex::Hit& h) {
-        const Curve& c = curves[h.line];
-        const std::size_t nS = c.nSeg();
-        if (h.tRaw > 0.0 && h.tRaw < 1.0) return c.solidSign * cross(c.t[h.segment], p - h.point) > 0.0;
-        // closest feature is a vertex
-        const bool atStart = h.tRaw <= 0.0;
-        const std::size_t v = atStart ? h.segment : (h.segment + 1) % c.nVert();
-        const bool hasPrev = c.line.closed || v > 0;
-        const bool hasNext = c.line.closed || v + 1 < c.nVert();
-        if (hasPrev && hasNext)
-            return dot(p - c.line.points[v], c.ns[(v + nS - 1) % nS] + c.ns[v % nS]) > 0.0;
-        return c.solidSign * cross(c.t[h.segment], p - h.point) > 0.0;
-    };
+    const SegmentIndex index(lines, nLayers * dx);
 
     std::vector<WallParticle> out;
-    const double mergeDist = 0.5 * dx_;
+    const double mergeDist = 0.5 * dx;
     std::map<std::pair<long, long>, std::vector<std::size_t>> kept;
     for (const auto& cd : cand)
     {
         const SegmentIndex::Hit h = index.closest(cd.p);
-        if (!h.found() || h.distance < (cd.layer + 0.5) * dx_ - 0.25 * dx_) continue;
-        if (!onSolidSide(cd.p, h)) continue;
+        if (!h.found() || h.distance < (cd.layer + 0.5) * dx - 0.25 * dx) continue;
+        if (!onSolidSide(curves, cd.p, h)) continue;
         const long ci = std::lround(std::floor(cd.p[0] / mergeDist));
         const long cj = std::lround(std::floor(cd.p[1] / mergeDist));
         bool close = false;
@@ -262,6 +262,43 @@ std::vector<WallParticle> WallLayerGenerator::generate(const std::vector<Polylin
         out.push_back({cd.p, h.point, normalised(h.point - cd.p), cd.layer});
     }
     return out;
+}
+
+} // namespace
+
+
+WallLayerGenerator::WallLayerGenerator(double dx, int nLayers, double cornerAngleDeg)
+:
+    dx_(dx),
+    nLayers_(nLayers),
+    cornerAngle_(cornerAngleDeg * std::numbers::pi / 180.0)
+{
+    if (!(dx > 0.0)) throw FatalError("WallLayerGenerator: particle spacing must be positive");
+    if (nLayers < 1) throw FatalError("WallLayerGenerator: at least one layer is needed");
+}
+
+
+std::vector<WallParticle> WallLayerGenerator::generate(const std::vector<Polyline>& input, FluidSide side) const
+{
+    const double scale = std::max(boundingBox(input).diagonal(), dx_);
+
+    // 1. prepare the curves
+    const std::vector<Curve> curves = prepareCurves(input, side, scale);
+    if (curves.empty()) return {};
+
+    // 2. candidates: offset runs and gap corners, lower layers first
+    std::vector<Candidate> cand;
+    for (const auto& c : curves)
+    {
+        bool closedRun = false;
+        const auto runs = smoothRuns(c, cornerAngle_, closedRun);
+        offsetRunCandidates(c, runs, closedRun, dx_, nLayers_, cand);
+        gapCornerCandidates(c, dx_, nLayers_, cornerAngle_, cand);
+    }
+    std::stable_sort(cand.begin(), cand.end(), [](const Candidate& a, const Candidate& b) { return a.layer < b.layer; });
+
+    // 3. filter and finish
+    return filterCandidates(curves, cand, dx_, nLayers_);
 }
 
 } // namespace sph

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <optional>
 #include <sstream>
 
 namespace sph
@@ -14,6 +15,135 @@ namespace
 
 
 std::string at(const std::string& source, std::size_t line) { return source + ":" + std::to_string(line) + ": "; }
+
+//- Times finite and strictly increasing, values finite (NaN allowed with
+//  skipNaN), at least two samples
+void checkSamples(const SeriesBlock& in, const ChebyshevFilterSettings& settings, const std::string& source,
+                  const std::string& where)
+{
+    const std::size_t n = in.nRows();
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        const double t = in.time[i];
+        if (!std::isfinite(t)) throw FatalError(at(source, in.line(i)) + "time is " + shortNumber(t) + ", expected a number");
+        if (i > 0 && !(t > in.time[i - 1]))
+            throw FatalError(at(source, in.line(i)) + "time " + shortNumber(t) + " is not after the previous time "
+                             + shortNumber(in.time[i - 1]) + " (line " + std::to_string(in.line(i - 1))
+                             + "): the time column must increase strictly");
+        for (std::size_t k = 0; k < in.values.size(); ++k)
+        {
+            const double v = in.values[k][i];
+            if (std::isinf(v))
+                throw FatalError(at(source, in.line(i)) + "column '" + in.valueName(k) + "' is " + shortNumber(v)
+                                 + ", expected a finite number");
+            if (std::isnan(v) && !settings.skipNaN)
+                throw FatalError(at(source, in.line(i)) + "column '" + in.valueName(k)
+                                 + "' is NaN (use -skipNaN to drop NaN samples before resampling)");
+        }
+    }
+    if (n < 2)
+        throw FatalError(where + ": " + std::to_string(n)
+                         + " sample(s); the filter needs a series (at least two samples to find the step, and at "
+                           "least its effective length to filter)");
+}
+
+struct GridChoice
+{
+    UniformGrid grid;
+    bool resampled = false;
+    std::string note;               // where the step came from, for the comment
+};
+
+//- The samples' own times if regular and no dt is given, else the uniform
+//  grid of step dt or the median interval
+GridChoice chooseGrid(const SeriesBlock& in, const ChebyshevFilterSettings& settings, const std::string& where,
+                      std::ostream& log)
+{
+    const std::size_t n = in.nRows();
+    GridChoice g;
+    const double dtRegular = (in.time.back() - in.time.front()) / static_cast<double>(n - 1);
+    if (settings.dt == 0 && onUniformGrid(in.time, dtRegular, 1e-3))
+    {
+        g.grid = {in.time.front(), dtRegular, n};
+        g.note = "regular input";
+        return g;
+    }
+    const double median = medianInterval(in.time);
+    const double dt = settings.dt > 0 ? settings.dt : median;
+    g.grid = uniformGrid(in.time.front(), in.time.back(), dt);
+    g.resampled = true;
+    g.note = settings.dt > 0 ? "resampled by linear interpolation onto -dt"
+                             : "resampled by linear interpolation: irregular input, median interval";
+    if (settings.dt > median * (1 + 1e-6))
+        log << "--> WARNING: " << where << ": -dt " << shortNumber(settings.dt) << " s is longer than the median sample "
+            << "interval " << shortNumber(median) << " s: linear interpolation onto it aliases content above "
+            << shortNumber(0.5 / settings.dt) << " Hz\n";
+    return g;
+}
+
+//- The filter at fs = 1/dt, a design error naming the block and the step
+ChebyshevLowPass_Smith1997 designFilter(const ChebyshevFilterSettings& settings, double fs, double dt,
+                                        const std::string& where)
+{
+    try
+    {
+        return settings.design(fs);
+    }
+    catch (const FatalError& e)
+    {
+        throw FatalError(where + ": grid step " + shortNumber(dt) + " s: " + e.what());
+    }
+}
+
+//- The filter's description for the comment line; a minimum-order design
+//  also reports the order found on the log
+std::string describeDesign(const ChebyshevLowPass_Smith1997& filter, const ChebyshevFilterSettings& settings, double fs,
+                           const std::string& where, std::ostream& log)
+{
+    std::string design = filter.describe();
+    if (settings.order == 0)
+    {
+        design += " (minimum order for passband " + shortNumber(settings.passband) + " Hz, stopband " + shortNumber(settings.stopband)
+                + " Hz, attenuation " + shortNumber(settings.attenuationDb) + " dB)";
+        log << where << ": designed order " << filter.order() << " (passband " << shortNumber(settings.passband)
+            << " Hz, stopband " << shortNumber(settings.stopband) << " Hz, ripple " << shortNumber(settings.rippleDb)
+            << " dB, attenuation " << shortNumber(settings.attenuationDb) << " dB at fs = " << shortNumber(fs) << " Hz; "
+            << shortNumber(-20 * std::log10(filter.magnitude(settings.stopband))) << " dB at the stopband edge per pass)\n";
+    }
+    return design;
+}
+
+//- Column k on the grid (gridTime: its times); nullopt if skipNaN leaves it
+//  no sample
+std::optional<std::vector<double>> columnOnGrid(const SeriesBlock& in, std::size_t k, bool skipNaN, const GridChoice& g,
+                                                const std::vector<double>& gridTime)
+{
+    const auto& x = in.values[k];
+    if (!skipNaN) return g.resampled ? resampleLinear(in.time, x, g.grid) : x;
+    std::vector<double> tt, xx;
+    for (std::size_t i = 0; i < in.nRows(); ++i)
+        if (!std::isnan(x[i])) { tt.push_back(in.time[i]); xx.push_back(x[i]); }
+    if (tt.empty()) return std::nullopt;
+    return interpolateLinear(tt, xx, gridTime, 1e-9 * g.grid.dt);
+}
+
+//- Filter the finite span of g in place (all of it unless skipNaN left NaN
+//  at the ends)
+void filterFiniteSpan(std::vector<double>& g, const ChebyshevLowPass_Smith1997& filter, bool causal, double dt,
+                      const std::string& column, const std::string& where)
+{
+    std::size_t b = 0, e = g.size();
+    while (b < e && std::isnan(g[b])) ++b;
+    while (e > b && std::isnan(g[e - 1])) --e;
+    const auto x = std::span<const double>(g).subspan(b, e - b);
+    if (x.size() < filter.minSamples())
+        throw FatalError(where + ": column '" + column + "': " + std::to_string(x.size())
+                         + " samples on the grid (step " + shortNumber(dt) + " s), the filter (" + filter.describe()
+                         + ") needs at least " + std::to_string(filter.minSamples()) + " ("
+                         + shortNumber(filter.minSamples() * dt) + " s: its effective length)");
+    const auto y = causal ? filter.filterCausal(x) : filter.filterZeroPhase(x);
+    std::copy(y.begin(), y.end(), g.begin() + static_cast<std::ptrdiff_t>(b));
+}
 
 } // namespace
 
@@ -67,53 +197,14 @@ SeriesBlock filterSeriesBlock(const SeriesBlock& in, const ChebyshevFilterSettin
     const std::string where = blockName.empty() ? source : blockName;
 
     // 1. checks
-    for (std::size_t i = 0; i < n; ++i)
-    {
-        const double t = in.time[i];
-        if (!std::isfinite(t)) throw FatalError(at(source, in.line(i)) + "time is " + shortNumber(t) + ", expected a number");
-        if (i > 0 && !(t > in.time[i - 1]))
-            throw FatalError(at(source, in.line(i)) + "time " + shortNumber(t) + " is not after the previous time "
-                             + shortNumber(in.time[i - 1]) + " (line " + std::to_string(in.line(i - 1))
-                             + "): the time column must increase strictly");
-        for (std::size_t k = 0; k < in.values.size(); ++k)
-        {
-            const double v = in.values[k][i];
-            if (std::isinf(v))
-                throw FatalError(at(source, in.line(i)) + "column '" + in.valueName(k) + "' is " + shortNumber(v)
-                                 + ", expected a finite number");
-            if (std::isnan(v) && !settings.skipNaN)
-                throw FatalError(at(source, in.line(i)) + "column '" + in.valueName(k)
-                                 + "' is NaN (use -skipNaN to drop NaN samples before resampling)");
-        }
-    }
-    if (n < 2)
-        throw FatalError(where + ": " + std::to_string(n)
-                         + " sample(s); the filter needs a series (at least two samples to find the step, and at "
-                           "least its effective length to filter)");
+    checkSamples(in, settings, source, where);
 
     // 2. grid
     SeriesBlock out = in;
-    UniformGrid grid;
-    bool resampled = false;
-    std::string gridNote;
-    const double dtRegular = (in.time.back() - in.time.front()) / static_cast<double>(n - 1);
-    if (settings.dt == 0 && onUniformGrid(in.time, dtRegular, 1e-3))
+    const GridChoice g = chooseGrid(in, settings, where, log);
+    const UniformGrid& grid = g.grid;
+    if (g.resampled)
     {
-        grid = {in.time.front(), dtRegular, n};
-        gridNote = "regular input";
-    }
-    else
-    {
-        const double median = medianInterval(in.time);
-        const double dt = settings.dt > 0 ? settings.dt : median;
-        grid = uniformGrid(in.time.front(), in.time.back(), dt);
-        resampled = true;
-        gridNote = settings.dt > 0 ? "resampled by linear interpolation onto -dt"
-                                   : "resampled by linear interpolation: irregular input, median interval";
-        if (settings.dt > median * (1 + 1e-6))
-            log << "--> WARNING: " << where << ": -dt " << shortNumber(settings.dt) << " s is longer than the median sample "
-                << "interval " << shortNumber(median) << " s: linear interpolation onto it aliases content above "
-                << shortNumber(0.5 / settings.dt) << " Hz\n";
         out.time.resize(grid.n);
         for (std::size_t k = 0; k < grid.n; ++k) out.time[k] = grid.time(k);
         out.lines.clear();
@@ -121,75 +212,32 @@ SeriesBlock filterSeriesBlock(const SeriesBlock& in, const ChebyshevFilterSettin
     const double fs = 1.0 / grid.dt;
 
     // 3. design
-    ChebyshevLowPass_Smith1997 filter = [&] {
-        try
-        {
-            return settings.design(fs);
-        }
-        catch (const FatalError& e)
-        {
-            throw FatalError(where + ": grid step " + shortNumber(grid.dt) + " s: " + e.what());
-        }
-    }();
-
-    std::string design = filter.describe();
-    if (settings.order == 0)
-    {
-        design += " (minimum order for passband " + shortNumber(settings.passband) + " Hz, stopband " + shortNumber(settings.stopband)
-                + " Hz, attenuation " + shortNumber(settings.attenuationDb) + " dB)";
-        log << where << ": designed order " << filter.order() << " (passband " << shortNumber(settings.passband)
-            << " Hz, stopband " << shortNumber(settings.stopband) << " Hz, ripple " << shortNumber(settings.rippleDb)
-            << " dB, attenuation " << shortNumber(settings.attenuationDb) << " dB at fs = " << shortNumber(fs) << " Hz; "
-            << shortNumber(-20 * std::log10(filter.magnitude(settings.stopband))) << " dB at the stopband edge per pass)\n";
-    }
+    const ChebyshevLowPass_Smith1997 filter = designFilter(settings, fs, grid.dt, where);
+    const std::string design = describeDesign(filter, settings, fs, where, log);
     const std::string mode = settings.causal ? "causal (one forward pass)"
                                              : "zero-phase (forward-backward: magnitude |H|^2)";
     const std::string comment = "chebyshevFilter: " + design + ", " + mode + ", grid step " + shortNumber(grid.dt) + " s ("
-                              + gridNote + "), " + std::to_string(grid.n) + " samples";
+                              + g.note + "), " + std::to_string(grid.n) + " samples";
     log << where << ": " << n << " samples, " << in.values.size() << " column(s); grid step " << shortNumber(grid.dt)
-        << " s (" << gridNote << "), " << grid.n << " samples on output, fs = " << shortNumber(fs) << " Hz; "
+        << " s (" << g.note << "), " << grid.n << " samples on output, fs = " << shortNumber(fs) << " Hz; "
         << filter.describe() << ", " << mode << "\n";
 
     // 4. filter the columns
-    auto run = [&](std::span<const double> x, const std::string& column) {
-        if (x.size() < filter.minSamples())
-            throw FatalError(where + ": column '" + column + "': " + std::to_string(x.size())
-                             + " samples on the grid (step " + shortNumber(grid.dt) + " s), the filter (" + filter.describe()
-                             + ") needs at least " + std::to_string(filter.minSamples()) + " ("
-                             + shortNumber(filter.minSamples() * grid.dt) + " s: its effective length)");
-        return settings.causal ? filter.filterCausal(x) : filter.filterZeroPhase(x);
-    };
     for (std::size_t k = 0; k < in.values.size(); ++k)
     {
-        const auto& x = in.values[k];
-        std::vector<double> g;
-        if (settings.skipNaN)
+        auto column = columnOnGrid(in, k, settings.skipNaN, g, out.time);
+        if (!column)
         {
-            std::vector<double> tt, xx;
-            for (std::size_t i = 0; i < n; ++i)
-                if (!std::isnan(x[i])) { tt.push_back(in.time[i]); xx.push_back(x[i]); }
-            if (tt.empty())
-            {
-                log << "--> WARNING: " << where << ": column '" << in.valueName(k)
-                    << "' has no finite sample; written as nan\n";
-                out.values[k].assign(grid.n, std::numeric_limits<double>::quiet_NaN());
-                continue;
-            }
-            g = interpolateLinear(tt, xx, out.time, 1e-9 * grid.dt);
+            log << "--> WARNING: " << where << ": column '" << in.valueName(k)
+                << "' has no finite sample; written as nan\n";
+            out.values[k].assign(grid.n, std::numeric_limits<double>::quiet_NaN());
+            continue;
         }
-        else
-            g = resampled ? resampleLinear(in.time, x, grid) : x;
-
-        // the finite span (all of it unless skipNaN left NaN at the ends)
-        std::size_t b = 0, e = g.size();
-        while (b < e && std::isnan(g[b])) ++b;
-        while (e > b && std::isnan(g[e - 1])) --e;
-        const auto y = run(std::span<const double>(g).subspan(b, e - b), in.valueName(k));
-        std::copy(y.begin(), y.end(), g.begin() + static_cast<std::ptrdiff_t>(b));
-        out.values[k] = std::move(g);
+        filterFiniteSpan(*column, filter, settings.causal, grid.dt, in.valueName(k), where);
+        out.values[k] = std::move(*column);
     }
 
-    if (info) *info = {grid, resampled, filter.order(), comment};
+    if (info) *info = {grid, g.resampled, filter.order(), comment};
     out.headerLines = in.headerLines;
     out.lines.clear();
     return out;
