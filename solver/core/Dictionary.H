@@ -76,7 +76,7 @@ template<class T> inline constexpr bool isDictionaryValue =
 class Dictionary
 {
 public:
-    struct Entry;   // defined in Dictionary.C
+    struct Entry;   // defined in DictionaryParser.H
 
     //- An empty dictionary (no file)
     Dictionary();
