@@ -17,6 +17,7 @@
 
 #include "Error.H"
 #include "PostProcessingFile.H"
+#include "TmpDir.H"
 
 #include <gtest/gtest.h>
 
@@ -37,20 +38,7 @@ using namespace sph;
 constexpr double dx = 0.01;
 constexpr double pAir = 1234.5;     // pressure of the 'a' particles [Pa]
 
-struct TmpDir
-{
-    fs::path path;
-    TmpDir()
-    {
-        std::string tmpl = (fs::temp_directory_path() / "sphCavityTest.XXXXXX").string();
-        path = mkdtemp(tmpl.data());
-    }
-    ~TmpDir()
-    {
-        std::error_code ec;
-        fs::remove_all(path, ec);
-    }
-};
+using sphtest::TmpDir;
 
 const char* const twoPhases = "phases (water air); water { rho0 1000; c0 20; } air { rho0 1; c0 200; gamma 1.4; }";
 
@@ -106,7 +94,7 @@ FunctionObjectList build(const std::string& text, const SolverData& d, const fs:
 //- The cavities found in d by the entry text (sampled once)
 std::vector<Cavity::Region> cavitiesOf(const SolverData& d, const std::string& text = "c { type cavity; }")
 {
-    TmpDir tmp;
+    TmpDir tmp("sphCavityTest");
     auto l = build(text, d, tmp.path, true);
     l.execute(d, true);
     return dynamic_cast<const Cavity&>(l[0]).cavities();
@@ -114,7 +102,7 @@ std::vector<Cavity::Region> cavitiesOf(const SolverData& d, const std::string& t
 
 std::string errorOf(const std::string& text, const SolverData& d)
 {
-    TmpDir tmp;
+    TmpDir tmp("sphCavityTest");
     try
     {
         build(text, d, tmp.path);
@@ -161,7 +149,7 @@ const std::vector<std::string> oneBubble = {
 // and the wall row (not fluid) are no cavities.
 TEST(Cavity, OneClosedBubble)
 {
-    TmpDir tmp;
+    TmpDir tmp("sphCavityTest");
     const SolverData d = lattice(oneBubble);
     auto l = build("bubble { type cavity; }", d, tmp.path);
     l.execute(d, true);
@@ -375,7 +363,7 @@ TEST(Cavity, NoiseAndOpenAbove)
 // counted and summed, the largest written. No air at all: zero and nan.
 TEST(Cavity, TableColumns)
 {
-    TmpDir tmp;
+    TmpDir tmp("sphCavityTest");
     const SolverData d = lattice({
         "aaaaaaaaaaaaaaaa",
         "aaaaaaaaaaaaaaaa",

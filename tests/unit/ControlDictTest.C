@@ -6,11 +6,11 @@
 \*---------------------------------------------------------------------------*/
 #include "ControlDict.H"
 #include "Error.H"
+#include "TmpDir.H"
 
 #include <gtest/gtest.h>
 
 #include <fstream>
-#include <unistd.h>
 
 using namespace sph;
 namespace fs = std::filesystem;
@@ -79,8 +79,8 @@ TEST(ControlDict, WriteTimesErrorsNameTheKey)
 
 TEST(ControlDict, ReadStartTimeForThePreProcessingUtilities)
 {
-    std::string t = (fs::temp_directory_path() / "sphControlDictTest.XXXXXX").string();
-    const fs::path dir = mkdtemp(t.data());
+    const sphtest::TmpDir tmp("sphControlDictTest");
+    const fs::path& dir = tmp.path;
     EXPECT_EQ(ControlDict::readStartTime(dir), 0.0);        // no system/controlDict
     fs::create_directories(dir / "system");
     std::ofstream(dir / "system" / "controlDict") << "application twoPhaseSph;\n";
@@ -89,5 +89,4 @@ TEST(ControlDict, ReadStartTimeForThePreProcessingUtilities)
     EXPECT_DOUBLE_EQ(ControlDict::readStartTime(dir), 0.195);
     std::ofstream(dir / "system" / "controlDict") << "startTime -1;\n";
     EXPECT_THROW(ControlDict::readStartTime(dir), FatalError);
-    fs::remove_all(dir);
 }

@@ -5,6 +5,7 @@
   setEntryInFile (which must keep comments and formatting).
 \*---------------------------------------------------------------------------*/
 #include "Dictionary.H"
+#include "TmpDir.H"
 
 #include <gtest/gtest.h>
 
@@ -13,7 +14,6 @@
 #include <fstream>
 #include <initializer_list>
 #include <sstream>
-#include <unistd.h>
 
 using namespace sph;
 namespace fs = std::filesystem;
@@ -69,16 +69,7 @@ void spit(const fs::path& f, const std::string& text)
     o << text;
 }
 
-struct TempDir
-{
-    fs::path path;
-    TempDir()
-    {
-        std::string t = (fs::temp_directory_path() / "sphDictTest.XXXXXX").string();
-        path = mkdtemp(t.data());
-    }
-    ~TempDir() { std::error_code ec; fs::remove_all(path, ec); }
-};
+using sphtest::TmpDir;
 
 class DictionaryAllSyntax : public ::testing::Test
 {
@@ -452,7 +443,7 @@ const std::string controlDictText =
 
 TEST(DictionarySetEntry, ReplacesValueKeepsEverythingElse)
 {
-    TempDir tmp;
+    TmpDir tmp("sphDictTest");
     const fs::path f = tmp.path / "controlDict";
     spit(f, controlDictText);
 
@@ -490,7 +481,7 @@ TEST(DictionarySetEntry, ReplacesValueKeepsEverythingElse)
 
 TEST(DictionarySetEntry, InsertsMissingKeys)
 {
-    TempDir tmp;
+    TmpDir tmp("sphDictTest");
     const fs::path f = tmp.path / "controlDict";
     spit(f, controlDictText);
 
@@ -522,7 +513,7 @@ TEST(DictionarySetEntry, InsertsMissingKeys)
 
 TEST(DictionarySetEntry, DictionaryValues)
 {
-    TempDir tmp;
+    TmpDir tmp("sphDictTest");
     const fs::path f = tmp.path / "d";
     spit(f, "a 1; // c\nb { x 1; }\n");
     setEntryInFile(f, "b", "0.5");
@@ -535,7 +526,7 @@ TEST(DictionarySetEntry, DictionaryValues)
 
 TEST(DictionarySetEntry, ErrorsLeaveFileUnchanged)
 {
-    TempDir tmp;
+    TmpDir tmp("sphDictTest");
     const fs::path f = tmp.path / "controlDict";
     spit(f, controlDictText);
     EXPECT_FATAL_WITH(setEntryInFile(f, "endTime", "1; evil 2"), "endTime", "invalid value");
@@ -554,7 +545,7 @@ TEST(DictionarySetEntry, ErrorsLeaveFileUnchanged)
 
 TEST(DictionarySetEntry, IncludedEntryOverriddenInFile)
 {
-    TempDir tmp;
+    TmpDir tmp("sphDictTest");
     spit(tmp.path / "common", "x 1;\n");
     spit(tmp.path / "d", "#include \"common\"\ny $x;\n");
     setEntryInFile(tmp.path / "d", "x", "5");

@@ -10,6 +10,7 @@
 
 #include "Error.H"
 #include "PostProcessingFile.H"
+#include "TmpDir.H"
 
 #include <gtest/gtest.h>
 
@@ -26,20 +27,7 @@ namespace
 namespace fs = std::filesystem;
 using namespace sph;
 
-struct TmpDir
-{
-    fs::path path;
-    TmpDir()
-    {
-        std::string tmpl = (fs::temp_directory_path() / "sphFunctionObjectTest.XXXXXX").string();
-        path = mkdtemp(tmpl.data());
-    }
-    ~TmpDir()
-    {
-        std::error_code ec;
-        fs::remove_all(path, ec);
-    }
-};
+using sphtest::TmpDir;
 
 SolverData data(const std::string& phaseText = "phases (water); water { rho0 1000; c0 20; }")
 {
@@ -83,7 +71,7 @@ TEST(FunctionObjectList, TypeTable)
 
 TEST(FunctionObjectList, UnknownTypeListsTheValidOnes)
 {
-    TmpDir tmp;
+    TmpDir tmp("sphFunctionObjectTest");
     const auto m = errorOf("front { type extreme; }", data(), tmp.path);
     for (const auto& t : FunctionObjectList::typeNames()) EXPECT_TRUE(contains(m, t)) << m;
     EXPECT_TRUE(contains(m, "extreme")) << m;
@@ -92,7 +80,7 @@ TEST(FunctionObjectList, UnknownTypeListsTheValidOnes)
 
 TEST(FunctionObjectList, UnknownKeyIsNamed)
 {
-    TmpDir tmp;
+    TmpDir tmp("sphFunctionObjectTest");
     auto m = errorOf("e\n{\n    type energy;\n    executeIntervall 3;\n}\n", data(), tmp.path);
     EXPECT_TRUE(contains(m, "executeIntervall")) << m;
     EXPECT_TRUE(contains(m, "did you mean 'executeInterval'")) << m;
@@ -115,7 +103,7 @@ TEST(FunctionObjectList, UnknownKeyIsNamed)
 
 TEST(FunctionObjectList, ReadCaseFileSelectionAndDisabled)
 {
-    TmpDir tmp;
+    TmpDir tmp("sphFunctionObjectTest");
     const SolverData d = data();
     EXPECT_EQ(FunctionObjectList::read(tmp.path, d, 0.0).size(), 0u) << "no system/functions: none";
     FunctionObjectOptions only;
@@ -205,7 +193,7 @@ TEST(FunctionObjectList, ExecuteControl)
 // gravity not along an axis tests the dot product; wall particles excluded.
 TEST(Energy, KnownSetPerPhase)
 {
-    TmpDir tmp;
+    TmpDir tmp("sphFunctionObjectTest");
     SolverData d = data("phases (water air); water { rho0 1000; c0 20; } air { rho0 1; c0 200; gamma 1.4; }");
     d.g = {1.5, -9.0};
     ParticleSet& p = d.p;
@@ -239,7 +227,7 @@ TEST(Energy, KnownSetPerPhase)
 
 TEST(Energy, SinglePhaseHasTotalsOnly)
 {
-    TmpDir tmp;
+    TmpDir tmp("sphFunctionObjectTest");
     SolverData d = data();
     d.p.push(0.0, 2.0, 3.0, 1000.0, ParticleKind::fluid, 0);
     auto l = build("energy { type energy; }", d, tmp.path);
@@ -254,7 +242,7 @@ TEST(Energy, SinglePhaseHasTotalsOnly)
 // phase has no particle; wall particles never count.
 TEST(Extremes, ExactPerPhase)
 {
-    TmpDir tmp;
+    TmpDir tmp("sphFunctionObjectTest");
     SolverData d = data("phases (water air); water { rho0 1000; c0 20; } air { rho0 1; c0 200; gamma 1.4; }");
     d.p.push(0.1, 0.2, 1, 1000, ParticleKind::fluid, 0);
     d.p.push(0.7, -0.3, 1, 1000, ParticleKind::fluid, 0);
@@ -280,7 +268,7 @@ TEST(Extremes, ExactPerPhase)
 // (readable by readPostProcessingFile), rows of every execution.
 TEST(FunctionObjectList, StdoutMode)
 {
-    TmpDir tmp;
+    TmpDir tmp("sphFunctionObjectTest");
     SolverData d = data();
     d.p.push(0.1, 0.2, 1, 1000, ParticleKind::fluid, 0);
     FunctionObjectOptions o;
@@ -308,7 +296,7 @@ TEST(FunctionObjectList, StdoutMode)
 // entry builds (so the documentation cannot drift from the code).
 TEST(FunctionObjectList, AnnotatedDictionaryBuilds)
 {
-    TmpDir tmp;
+    TmpDir tmp("sphFunctionObjectTest");
     // two phases (cavity) and a rigid body named wedge (forces)
     SolverData d = data("phases (water air); water { rho0 1000; c0 20; } air { rho0 1; c0 20; }");
     d.bodies.push_back(BodyState{});
@@ -325,7 +313,7 @@ TEST(FunctionObjectList, AnnotatedDictionaryBuilds)
 // the key and the bodies; the three files carry the body's load and motion.
 TEST(Forces, WritesLoadAndStateOfTheBody)
 {
-    TmpDir tmp;
+    TmpDir tmp("sphFunctionObjectTest");
     SolverData d = data();
     EXPECT_NE(errorOf("f { type forces; body hull; }", d, tmp.path).find("no rigid body 'hull'"), std::string::npos);
     d.bodies.push_back(BodyState{});

@@ -4,6 +4,7 @@
 #include "PolygonRegion.H"
 
 #include "Error.H"
+#include "TmpDir.H"
 
 #include <gtest/gtest.h>
 
@@ -11,8 +12,6 @@
 #include <filesystem>
 #include <fstream>
 #include <numbers>
-
-#include <unistd.h>
 
 using namespace sph;
 
@@ -124,10 +123,10 @@ TEST(GmshGeometry, badFilesAreFatalErrorsNamingTheFile)
     EXPECT_NE(syntax.find("bad.geo"), std::string::npos) << syntax;
     EXPECT_NE(syntax.find("line 3"), std::string::npos) << syntax;
 
-    const auto junk = std::filesystem::temp_directory_path() / ("sphGeometryTest-junk-" + std::to_string(::getpid()) + ".xyz");
+    const sphtest::TmpDir tmp("sphGeometryTest");
+    const auto junk = tmp.path / "junk.xyz";
     std::ofstream(junk) << "this is not a mesh\n";
     const std::string conv = fatalMessage([&] { GmshGeometry(junk, 0.01); });
-    std::filesystem::remove(junk);
     EXPECT_NE(conv.find(junk.filename().string()), std::string::npos) << conv;
     EXPECT_NE(conv.find("meshio"), std::string::npos) << conv;
 }

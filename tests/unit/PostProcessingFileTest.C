@@ -6,6 +6,7 @@
 #include "PostProcessingFile.H"
 
 #include "Error.H"
+#include "TmpDir.H"
 
 #include <gtest/gtest.h>
 
@@ -21,20 +22,7 @@ namespace
 
 namespace fs = std::filesystem;
 
-struct TmpDir
-{
-    fs::path path;
-    TmpDir()
-    {
-        std::string tmpl = (fs::temp_directory_path() / "sphPostTest.XXXXXX").string();
-        path = mkdtemp(tmpl.data());
-    }
-    ~TmpDir()
-    {
-        std::error_code ec;
-        fs::remove_all(path, ec);
-    }
-};
+using sphtest::TmpDir;
 
 std::vector<std::string> lines(const fs::path& file)
 {
@@ -63,7 +51,7 @@ std::string fatalMessageOf(const fs::path& file)
 
 TEST(PostProcessingFile, layoutHeaderAndRoundTrip)
 {
-    TmpDir tmp;
+    TmpDir tmp("sphPostTest");
     fs::path path;
     {
         sph::PostProcessingFile f(tmp.path, "probes", 0.0, "p", {"Probe 0 (0.1 0.2)", "Probe 1 (0.3 0.4)"},
@@ -115,7 +103,7 @@ TEST(PostProcessingFile, layoutHeaderAndRoundTrip)
 
 TEST(PostProcessingFile, startTimeDirectoryAndRestartOverwrites)
 {
-    TmpDir tmp;
+    TmpDir tmp("sphPostTest");
     {
         sph::PostProcessingFile f(tmp.path, "forces", 0.5, "force.dat", {}, {"Fx", "Fy"});
         f.writeRow(0.5, {1, 2});
@@ -136,7 +124,7 @@ TEST(PostProcessingFile, startTimeDirectoryAndRestartOverwrites)
 
 TEST(PostProcessingFile, badInputIsFatal)
 {
-    TmpDir tmp;
+    TmpDir tmp("sphPostTest");
     EXPECT_THROW(sph::PostProcessingFile(tmp.path, "probes", 0.0, "p", {}, {"p 0"}), sph::FatalError);
     EXPECT_THROW(sph::PostProcessingFile(tmp.path, "probes", 0.0, "p", {}, {""}), sph::FatalError);
     EXPECT_THROW(sph::PostProcessingFile(tmp.path, "", 0.0, "p", {}, {"a"}), sph::FatalError);
@@ -151,7 +139,7 @@ TEST(PostProcessingFile, badInputIsFatal)
 
 TEST(PostProcessingFile, readerReadsOpenFoamFilesAndReportsBadRows)
 {
-    TmpDir tmp;
+    TmpDir tmp("sphPostTest");
     const auto of = tmp.path / "openfoam.dat";
     std::ofstream(of) << "# Probe 0 (0.1 0.2 0)\n# Probe 1 (0.3 0.4 0)\n#    Time           0              1\n"
                          "0.01\t+1.5e+03\t-2\r\n\n0.02\t1600\t-2.5\n";
@@ -185,7 +173,7 @@ TEST(PostProcessingFile, readerReadsOpenFoamFilesAndReportsBadRows)
 
 TEST(PostProcessingFile, validationLine)
 {
-    TmpDir tmp;
+    TmpDir tmp("sphPostTest");
     sph::writeValidationLine(tmp.path, {{"case", "damBreak"}, {"frontX", "1.2345"}, {"tolerance", "0.05"}});
     const auto file = tmp.path / "postProcessing" / "validation.dat";
     const auto l = lines(file);

@@ -3,6 +3,7 @@
 // rolled tank whose walls no fluid particle crosses.
 #include "PrescribedMotion.H"
 #include "TankFixture.H"
+#include "TmpDir.H"
 
 #include <gtest/gtest.h>
 #include <cmath>
@@ -80,13 +81,16 @@ TEST(PrescribedMotion, AdvanceIsTheExactRigidMotion)
 // are inverse to each other and map the origin to the moved origin.
 TEST(PrescribedMotion, TankFrameMap)
 {
-    const auto dir = std::filesystem::temp_directory_path() / "sphTankFrameTest";
-    std::filesystem::create_directories(dir / "constant");
-    std::ofstream(dir / "constant" / "table.dat") << "0 0.1 0 0.2\n1 0.3 0.05 -0.1\n2 0.2 0.1 0.3\n";
-    const PrescribedMotion m = PrescribedMotion::fromDictionary(
-        Dictionary::parse("motion { type table; file \"constant/table.dat\"; origin (0.5 0.1); }", "motionProperties"),
-        {"tank"}, dir);
-    std::filesystem::remove_all(dir);
+    // the table is read when the motion is made: its directory is gone before the motion is used
+    const PrescribedMotion m = [] {
+        const sphtest::TmpDir tmp("sphTankFrameTest");
+        const auto& dir = tmp.path;
+        std::filesystem::create_directories(dir / "constant");
+        std::ofstream(dir / "constant" / "table.dat") << "0 0.1 0 0.2\n1 0.3 0.05 -0.1\n2 0.2 0.1 0.3\n";
+        return PrescribedMotion::fromDictionary(
+            Dictionary::parse("motion { type table; file \"constant/table.dat\"; origin (0.5 0.1); }", "motionProperties"),
+            {"tank"}, dir);
+    }();
     const Vector2 atStart = m.toLab({0.3, 0.7}, 0.0);
     EXPECT_NEAR(atStart[0], 0.3, 1e-14);   // the geometry is the position at t = 0
     EXPECT_NEAR(atStart[1], 0.7, 1e-14);
@@ -125,7 +129,8 @@ TEST(PrescribedMotion, TableFollowsTheSampledMotion)
     // read back through natural cubic splines: in the interior the spline
     // errors are O(h^4) in position, O(h^3) in velocity and O(h^2) in
     // acceleration (h = 0.01: ~1e-9, ~1e-7 and ~1e-4 of the amplitudes)
-    const auto dir = std::filesystem::temp_directory_path() / "sphMotionTable";
+    const sphtest::TmpDir tmp("sphMotionTable");
+    const auto& dir = tmp.path;
     std::filesystem::create_directories(dir / "constant");
     const double A = 0.032, w = 2 * M_PI / 1.3, th0 = 0.05;
     {
@@ -169,7 +174,6 @@ TEST(PrescribedMotion, TableFollowsTheSampledMotion)
     {
         EXPECT_NE(std::string(err.what()).find("bad.dat:3"), std::string::npos) << err.what();
     }
-    std::filesystem::remove_all(dir);
 }
 
 TEST(PrescribedMotion, RolledTankKeepsTheWaterInside)

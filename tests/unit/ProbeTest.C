@@ -12,6 +12,7 @@
 #include <array>
 
 #include "Error.H"
+#include "TmpDir.H"
 
 #include <gtest/gtest.h>
 
@@ -32,20 +33,7 @@ constexpr double dx = 0.01;
 constexpr double rho0 = 1000.0;
 constexpr double g = 9.81;
 
-struct TmpDir
-{
-    fs::path path;
-    TmpDir()
-    {
-        std::string tmpl = (fs::temp_directory_path() / "sphProbeTest.XXXXXX").string();
-        path = mkdtemp(tmpl.data());
-    }
-    ~TmpDir()
-    {
-        std::error_code ec;
-        fs::remove_all(path, ec);
-    }
-};
+using sphtest::TmpDir;
 
 PhaseProperties phases(const std::string& text)
 {
@@ -137,7 +125,7 @@ std::string slurp(const fs::path& f)
 // orders of magnitude) and the stated requirement of 0.5 % relative.
 TEST(Probes, HydrostaticInteriorOfLattice)
 {
-    TmpDir tmp;
+    TmpDir tmp("sphProbeTest");
     const double H = 0.3;
     SolverData d = emptyData();
     addWater(d, 0.5, H);
@@ -165,7 +153,7 @@ TEST(Probes, HydrostaticInteriorOfLattice)
 // change of method is noticed.
 TEST(Probes, NearFreeSurfaceIsBiasedHigh)
 {
-    TmpDir tmp;
+    TmpDir tmp("sphProbeTest");
     const double H = 0.3;
     SolverData d = emptyData();
     addWater(d, 0.5, H);
@@ -181,7 +169,7 @@ TEST(Probes, NearFreeSurfaceIsBiasedHigh)
 // a cut support; a probe with no fluid within 2h gives NaN.
 TEST(Probes, ConstantFieldsAndDryProbe)
 {
-    TmpDir tmp;
+    TmpDir tmp("sphProbeTest");
     SolverData d = emptyData();
     addWater(d, 0.3, 0.2);
     for (std::size_t i = 0; i < d.p.size(); ++i) { d.p.u[i] = 1.5; d.p.v[i] = -0.25; d.p.rho[i] = 1003.0; }
@@ -209,7 +197,7 @@ TEST(Probes, ConstantFieldsAndDryProbe)
 // (largest rho0) whichever order the phases are listed in.
 TEST(Probes, PhaseFraction)
 {
-    TmpDir tmp;
+    TmpDir tmp("sphProbeTest");
     SolverData d = emptyData("phases (air water); water { rho0 1000; c0 20; } air { rho0 1; c0 200; gamma 1.4; }");
     const int air = 0, water = 1;
     const int n = 50;
@@ -247,7 +235,7 @@ TEST(Probes, PhaseFraction)
 // error.
 TEST(Probes, WallProbeOnSurface)
 {
-    TmpDir tmp;
+    TmpDir tmp("sphProbeTest");
     const double H = 0.3;
     SolverData d = emptyData();
     addWater(d, 0.5, H);
@@ -286,7 +274,7 @@ TEST(Probes, WallProbeOnSurface)
 // reads the same pressure (to rounding); a fluid probe stays fixed in space.
 TEST(Probes, WallProbeMovesWithWall)
 {
-    TmpDir tmp;
+    TmpDir tmp("sphProbeTest");
     const double H = 0.3;
     SolverData d = emptyData();
     addWater(d, 0.5, H);
@@ -317,7 +305,7 @@ TEST(Probes, WallProbeMovesWithWall)
 // readPostProcessingFile, NaN written as "nan".
 TEST(Probes, OutputFiles)
 {
-    TmpDir tmp;
+    TmpDir tmp("sphProbeTest");
     SolverData d = emptyData();
     addWater(d, 0.3, 0.2);
     {
@@ -346,7 +334,7 @@ TEST(Probes, OutputFiles)
 
 TEST(Probes, BadInput)
 {
-    TmpDir tmp;
+    TmpDir tmp("sphProbeTest");
     SolverData d = emptyData();
     auto message = [&](const std::string& text) {
         try
@@ -379,7 +367,7 @@ TEST(Probes, BadInput)
 // (measured: 0.001 dx; dx/4 is the documented guarantee of the method).
 TEST(WaveGauges, FlatSurface)
 {
-    TmpDir tmp;
+    TmpDir tmp("sphProbeTest");
     const double H = 0.3;
     SolverData d = emptyData();
     addWater(d, 0.5, H);
@@ -399,7 +387,7 @@ TEST(WaveGauges, FlatSurface)
 // 0.34 dx at slope 0.15, 0.42 dx at slope 0.05, 0.30 dx at slope 0.6).
 TEST(WaveGauges, SlopedSurface)
 {
-    TmpDir tmp;
+    TmpDir tmp("sphProbeTest");
     SolverData d = emptyData();
     auto surface = [](double x) { return 0.2 + 0.15 * x; };
     for (int j = 0; j < 60; ++j)
@@ -420,7 +408,7 @@ TEST(WaveGauges, SlopedSurface)
 // surface), or the phase given.
 TEST(WaveGauges, DrySubmergedAndTwoPhase)
 {
-    TmpDir tmp;
+    TmpDir tmp("sphProbeTest");
     SolverData d = emptyData("phases (water air); water { rho0 1000; c0 20; } air { rho0 1; c0 200; gamma 1.4; }");
     addWater(d, 0.5, 0.3, 0);
     const std::size_t nWater = d.p.size();
@@ -448,7 +436,7 @@ TEST(WaveGauges, DrySubmergedAndTwoPhase)
 // function sees nothing; no particle near the floor gives ymin.
 TEST(WaveGauges, FromBottomColumnFilmAndJet)
 {
-    TmpDir tmp;
+    TmpDir tmp("sphProbeTest");
     const double H = 0.2;
     SolverData d = emptyData();
     addWater(d, 0.3, H);                                   // 0 <= x <= 0.3
@@ -477,7 +465,7 @@ TEST(WaveGauges, FromBottomColumnFilmAndJet)
 // functions are built after the roll, as probeParticles on a later time is.
 TEST(WaveGauges, TankFrameFollowsTheRoll)
 {
-    TmpDir tmp;
+    TmpDir tmp("sphProbeTest");
     fs::create_directories(tmp.path / "constant");
     std::ofstream(tmp.path / "constant" / "motionProperties")
         << "motion { type oscillatingRotating; origin (0.25 0); amplitude 0.3; omega 1; }\n";
@@ -516,7 +504,7 @@ TEST(WaveGauges, TankFrameFollowsTheRoll)
 
 TEST(WaveGauges, BadInput)
 {
-    TmpDir tmp;
+    TmpDir tmp("sphProbeTest");
     SolverData d = emptyData();
     auto message = [&](const std::string& text) {
         try
@@ -585,7 +573,7 @@ TEST(Interface, MarchingSquaresOfALinearField)
 // of the wave gauges). Files: interface_<step>.vtp and its series.
 TEST(Interface, FlatInterfaceAndFreeSurface)
 {
-    TmpDir tmp;
+    TmpDir tmp("sphProbeTest");
     const double L = 0.5, H = 0.3;
     SolverData d = emptyData("phases (water air); water { rho0 1000; c0 20; } air { rho0 1; c0 20; }");
     addWater(d, L, H);
@@ -626,7 +614,7 @@ TEST(Interface, FlatInterfaceAndFreeSurface)
 // staircase of the disc edge, dx = R/10, and the grid's interpolation).
 TEST(Interface, DiscLength)
 {
-    TmpDir tmp;
+    TmpDir tmp("sphProbeTest");
     SolverData d = emptyData("phases (water air); water { rho0 1000; c0 20; } air { rho0 1; c0 20; }");
     const double R = 0.1, c = 0.2;
     for (int j = 0; j < 40; ++j)

@@ -8,6 +8,7 @@
 #include "RigidBodies.H"
 #include "SphSolver.H"
 #include "StateFile.H"
+#include "TmpDir.H"
 
 #include <gtest/gtest.h>
 
@@ -195,8 +196,8 @@ TEST(RigidBody, RestartIsBitwiseIdentical)
 {
     const std::string dict = "bodies { block { patches (block); centreOfMass (0.5 0.3); dofs (x y rotation); "
                              "mass 40; momentOfInertia 0.3; } }";
-    const auto dir = std::filesystem::temp_directory_path() / "sphBodyRestartTest";
-    std::filesystem::create_directories(dir);
+    const sphtest::TmpDir tmp("sphBodyRestartTest");
+    const auto& dir = tmp.path;
     SphSolver a = makeSolver(true, "pressureInterpolation", {0, -9.81}, dict);
     for (int i = 0; i < 150; ++i) a.step(a.maxDeltaT(0.3));
     writeState(dir / "particles.h5", a.particles(), a.info());
@@ -214,7 +215,6 @@ TEST(RigidBody, RestartIsBitwiseIdentical)
         ASSERT_EQ(a.particles().x[i], c.particles().x[i]);
         ASSERT_EQ(a.particles().v[i], c.particles().v[i]);
     }
-    std::filesystem::remove_all(dir);
 }
 
 TEST(RigidBody, BadDictionariesNameTheKey)

@@ -3,6 +3,7 @@
 // continues bitwise as an uninterrupted run.
 #include "StateFile.H"
 #include "TankFixture.H"
+#include "TmpDir.H"
 
 #include <gtest/gtest.h>
 #include <filesystem>
@@ -94,8 +95,8 @@ TEST(Solver, StillWaterStaysPutDynamicBoundary)
 
 TEST(Solver, RestartIsBitwiseIdentical)
 {
-    const auto dir = std::filesystem::temp_directory_path() / "sphRestartTest";
-    std::filesystem::create_directories(dir);
+    const sphtest::TmpDir tmp("sphRestartTest");
+    const auto& dir = tmp.path;
     SphSolver a = sphtest::makeTankSolver(0.03, "pressureInterpolation");
     SphSolver b = sphtest::makeTankSolver(0.03, "pressureInterpolation");
     // 45 steps: crosses two MLS re-initialisations (every 20)
@@ -120,7 +121,6 @@ TEST(Solver, RestartIsBitwiseIdentical)
     EXPECT_EQ(a.info().wallWork, c.info().wallWork);
     EXPECT_EQ(a.info().wallImpulse[0], c.info().wallImpulse[0]);
     EXPECT_EQ(a.info().wallImpulse[1], c.info().wallImpulse[1]);
-    std::filesystem::remove_all(dir);
 }
 
 // A surging tank (A = 5 mm, T = 0.6 s, both treatments): the fluid-fluid

@@ -6,6 +6,7 @@
 #include "StateFile.H"
 
 #include "Error.H"
+#include "TmpDir.H"
 
 #include <gtest/gtest.h>
 #include <hdf5.h>
@@ -24,20 +25,7 @@ namespace
 
 namespace fs = std::filesystem;
 
-struct TmpDir
-{
-    fs::path path;
-    TmpDir()
-    {
-        std::string tmpl = (fs::temp_directory_path() / "sphStateTest.XXXXXX").string();
-        path = mkdtemp(tmpl.data());
-    }
-    ~TmpDir()
-    {
-        std::error_code ec;
-        fs::remove_all(path, ec);
-    }
-};
+using sphtest::TmpDir;
 
 //- A set with awkward values in every field (NaN, -0, denormals, extremes)
 sph::ParticleSet awkwardSet(std::size_t n)
@@ -117,7 +105,7 @@ template<class F> void editFile(const fs::path& file, F&& f)
 
 TEST(StateFile, roundTripIsBitwiseForEveryField)
 {
-    TmpDir tmp;
+    TmpDir tmp("sphStateTest");
     const auto file = tmp.path / "particles.h5";
     const auto p = awkwardSet(1001);
     const auto info = someInfo();
@@ -155,7 +143,7 @@ TEST(StateFile, roundTripIsBitwiseForEveryField)
 
 TEST(StateFile, emptySetAndEmptyNameLists)
 {
-    TmpDir tmp;
+    TmpDir tmp("sphStateTest");
     const auto file = tmp.path / "empty.h5";
     sph::ParticleSet p;
     sph::StateInfo info;
@@ -175,7 +163,7 @@ TEST(StateFile, emptySetAndEmptyNameLists)
 
 TEST(StateFile, writeIsAtomicAndOverwrites)
 {
-    TmpDir tmp;
+    TmpDir tmp("sphStateTest");
     const auto file = tmp.path / "particles.h5";
     sph::writeState(file, awkwardSet(10), someInfo());
     sph::writeState(file, awkwardSet(20), someInfo());   // replace an existing file
@@ -191,7 +179,7 @@ TEST(StateFile, writeIsAtomicAndOverwrites)
 
 TEST(StateFile, failedWriteLeavesNoFileAndNamesIt)
 {
-    TmpDir tmp;
+    TmpDir tmp("sphStateTest");
     const auto file = tmp.path / "noSuchDir" / "particles.h5";
     try
     {
@@ -216,7 +204,7 @@ TEST(StateFile, failedWriteLeavesNoFileAndNamesIt)
 
 TEST(StateFile, missingOrNonHdf5FileIsFatalNamingIt)
 {
-    TmpDir tmp;
+    TmpDir tmp("sphStateTest");
     const auto missing = tmp.path / "missing.h5";
     std::string msg = fatalMessage(missing);
     EXPECT_NE(msg.find(missing.string()), std::string::npos) << msg;
@@ -231,7 +219,7 @@ TEST(StateFile, missingOrNonHdf5FileIsFatalNamingIt)
 
 TEST(StateFile, missingDatasetIsFatalNamingFileAndDataset)
 {
-    TmpDir tmp;
+    TmpDir tmp("sphStateTest");
     const auto file = tmp.path / "particles.h5";
     sph::writeState(file, awkwardSet(8), someInfo());
     editFile(file, [](hid_t f) { ASSERT_GE(H5Ldelete(f, "/particles/drho", H5P_DEFAULT), 0); });
@@ -245,7 +233,7 @@ TEST(StateFile, missingDatasetIsFatalNamingFileAndDataset)
 
 TEST(StateFile, wrongLengthIsFatalNamingFileAndDataset)
 {
-    TmpDir tmp;
+    TmpDir tmp("sphStateTest");
     const auto file = tmp.path / "particles.h5";
     sph::writeState(file, awkwardSet(8), someInfo());
     editFile(file, [](hid_t f) {
@@ -268,7 +256,7 @@ TEST(StateFile, wrongLengthIsFatalNamingFileAndDataset)
 
 TEST(StateFile, wrongTypeMissingAttributeAndBadFormatAreFatal)
 {
-    TmpDir tmp;
+    TmpDir tmp("sphStateTest");
     const auto file = tmp.path / "particles.h5";
 
     // integer data where floating point is expected
@@ -327,7 +315,7 @@ TEST(StateFile, wrongTypeMissingAttributeAndBadFormatAreFatal)
 TEST(StateFile, acceptsOtherIntegerWidthsAndFixedLengthStrings)
 {
     // what a user's h5py script might write: int64 everywhere, fixed-length names
-    TmpDir tmp;
+    TmpDir tmp("sphStateTest");
     const auto file = tmp.path / "particles.h5";
     sph::writeState(file, awkwardSet(5), someInfo());
     editFile(file, [](hid_t f) {
@@ -370,7 +358,7 @@ TEST(StateFile, h5pyReadsTheDocumentedLayout)
     if (std::system("/usr/bin/python3 -c 'import h5py' > /dev/null 2>&1") != 0)
         GTEST_SKIP() << python << " with h5py not available";
 
-    TmpDir tmp;
+    TmpDir tmp("sphStateTest");
     const auto file = tmp.path / "particles.h5";
     auto p = awkwardSet(6);
     p.x[0] = 0.25;

@@ -4,11 +4,11 @@
   selectTimes (-time lists and ranges, -latestTime, -noZero, errors).
 \*---------------------------------------------------------------------------*/
 #include "TimeDirs.H"
+#include "TmpDir.H"
 
 #include <gtest/gtest.h>
 
 #include <fstream>
-#include <unistd.h>
 
 using namespace sph;
 namespace fs = std::filesystem;
@@ -16,16 +16,13 @@ namespace fs = std::filesystem;
 namespace
 {
 
-struct Case
+//- A temporary case directory with the given sub-directories
+struct Case : sphtest::TmpDir
 {
-    fs::path path;
-    explicit Case(std::initializer_list<std::string> dirs)
+    explicit Case(std::initializer_list<std::string> dirs) : TmpDir("sphTimeTest")
     {
-        std::string t = (fs::temp_directory_path() / "sphTimeTest.XXXXXX").string();
-        path = mkdtemp(t.data());
         for (const auto& d : dirs) fs::create_directories(path / d);
     }
-    ~Case() { std::error_code ec; fs::remove_all(path, ec); }
 };
 
 struct Args

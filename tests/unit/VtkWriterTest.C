@@ -6,6 +6,7 @@
 #include "VtkWriter.H"
 
 #include "Error.H"
+#include "TmpDir.H"
 
 #include <gtest/gtest.h>
 
@@ -28,20 +29,7 @@ namespace
 
 namespace fs = std::filesystem;
 
-struct TmpDir
-{
-    fs::path path;
-    TmpDir()
-    {
-        std::string tmpl = (fs::temp_directory_path() / "sphVtkTest.XXXXXX").string();
-        path = mkdtemp(tmpl.data());
-    }
-    ~TmpDir()
-    {
-        std::error_code ec;
-        fs::remove_all(path, ec);
-    }
-};
+using sphtest::TmpDir;
 
 //- 6 fluid particles (2 phases) then 4 wall and 2 body particles
 sph::ParticleSet mixedSet()
@@ -95,7 +83,7 @@ std::vector<std::string> names(const std::vector<sph::VtkSeriesEntry>& e)
 
 TEST(VtkWriter, fluidFileReadsBackWithVtk)
 {
-    TmpDir tmp;
+    TmpDir tmp("sphVtkTest");
     const auto p = mixedSet();
     const std::vector<std::size_t> idx = {5, 0, 3};   // any subset, any order
     const auto file = tmp.path / "fluid.vtu";
@@ -141,7 +129,7 @@ TEST(VtkWriter, fluidFileReadsBackWithVtk)
 
 TEST(VtkWriter, wallFileHasNormalsAndLayers)
 {
-    TmpDir tmp;
+    TmpDir tmp("sphVtkTest");
     const auto p = mixedSet();
     std::vector<std::size_t> idx;
     for (std::size_t i = 6; i < 12; ++i) idx.push_back(i);
@@ -170,7 +158,7 @@ TEST(VtkWriter, wallFileHasNormalsAndLayers)
 
 TEST(VtkWriter, emptySelectionAndBadIndex)
 {
-    TmpDir tmp;
+    TmpDir tmp("sphVtkTest");
     const auto p = mixedSet();
     sph::writeVtkFile(tmp.path / "none.vtu", p, {});
     EXPECT_EQ(readVtu(tmp.path / "none.vtu")->GetNumberOfPoints(), 0);
@@ -183,7 +171,7 @@ TEST(VtkWriter, emptySelectionAndBadIndex)
 
 TEST(VtkWriter, seriesFileListsEveryWrite)
 {
-    TmpDir tmp;
+    TmpDir tmp("sphVtkTest");
     const auto vtk = tmp.path / "VTK";   // created by the writer
     const auto p = mixedSet();
     const std::vector<std::size_t> fluid = {0, 1, 2, 3, 4, 5};
@@ -214,7 +202,7 @@ TEST(VtkWriter, seriesFileListsEveryWrite)
 
 TEST(VtkWriter, restartDropsEntriesFromTheFirstNewTimeOn)
 {
-    TmpDir tmp;
+    TmpDir tmp("sphVtkTest");
     const auto vtk = tmp.path / "VTK";
     const auto p = mixedSet();
     const std::vector<std::size_t> fluid = {0, 1};
@@ -247,7 +235,7 @@ TEST(VtkWriter, restartDropsEntriesFromTheFirstNewTimeOn)
 
 TEST(VtkWriter, mergeReplacesOnlyTheWrittenTimes)
 {
-    TmpDir tmp;
+    TmpDir tmp("sphVtkTest");
     const auto vtk = tmp.path / "VTK";
     const auto p = mixedSet();
     {
@@ -266,7 +254,7 @@ TEST(VtkWriter, mergeReplacesOnlyTheWrittenTimes)
 
 TEST(VtkWriter, seriesReaderAcceptsParaViewStyleAndRejectsGarbage)
 {
-    TmpDir tmp;
+    TmpDir tmp("sphVtkTest");
     const auto f = tmp.path / "x.vtu.series";
     std::ofstream(f) << "{\n\"file-series-version\":\"1.0\",\"comment\":[1,{\"a\":null},true],\n"
                         "\"files\":[{\"name\":\"a \\\"q\\\".vtu\",\"time\":1.5e-3},{\"time\":-2,\"name\":\"b.vtu\"}]}";
