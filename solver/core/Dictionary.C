@@ -26,14 +26,6 @@ namespace sph
 
 using namespace detail;
 
-std::string formatNumber(double value)
-{
-    if (value == 0.0) return "0";
-    char buf[64];
-    auto r = std::to_chars(buf, buf + sizeof(buf), value);
-    return std::string(buf, r.ptr);
-}
-
 // * * * * * * * * * * * * * * * Dictionary * * * * * * * * * * * * * * * * //
 
 Dictionary::Dictionary() = default;

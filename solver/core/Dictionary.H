@@ -47,6 +47,8 @@
 \*---------------------------------------------------------------------------*/
 #pragma once
 
+#include "NumberFormat.H"   // formatNumber: the values in its messages
+
 #include "Error.H"
 
 #include <array>
@@ -62,9 +64,6 @@ namespace sph
 {
 
 using Vector2 = std::array<double, 2>;
-
-//- Shortest text that reads back as the same double ("0.1", "1e-05", "3")
-std::string formatNumber(double value);
 
 //- The value types of Dictionary::get<T>
 template<class T> inline constexpr bool isDictionaryValue =

@@ -1,5 +1,7 @@
 #include "PostProcessingFile.H"
 
+#include "NumberFormat.H"
+
 #include "Error.H"
 #include "TimeDirs.H"
 
@@ -38,9 +40,7 @@ void appendPadded(std::string& line, const char* text, std::size_t width, bool l
 
 void appendNumber(std::string& line, double v, std::size_t width, bool last)
 {
-    char buf[40];
-    std::snprintf(buf, sizeof buf, "%.10g", v);
-    appendPadded(line, buf, width, last);
+    appendPadded(line, columnNumber(v).c_str(), width, last);
 }
 
 std::vector<std::string> splitLines(const std::string& s)

@@ -1,5 +1,7 @@
 #include "VtkWriter.H"
 
+#include "NumberFormat.H"
+
 #include "Error.H"
 
 #include <vtkCellArray.h>
@@ -88,15 +90,6 @@ void writeXml(const fs::path& file, Data& data, std::optional<double> time)
         throw FatalError(file.string() + ": cannot write VTK file" + (why && *why ? std::string(" (") + why + ")" : ""));
     }
     renameOver(tmp, file);
-}
-
-//- Shortest decimal text that reads back as the same double
-std::string jsonNumber(double v)
-{
-    if (v == 0.0) return "0";
-    std::array<char, 64> buf{};
-    auto r = std::to_chars(buf.data(), buf.data() + buf.size(), v);
-    return std::string(buf.data(), r.ptr);
 }
 
 std::string jsonString(const std::string& s)
@@ -452,7 +445,7 @@ void writeVtkSeries(const fs::path& seriesFile, const std::vector<VtkSeriesEntry
     std::string out = "{\n  \"file-series-version\" : \"1.0\",\n  \"files\" : [\n";
     for (std::size_t k = 0; k < entries.size(); ++k)
     {
-        out += "    { \"name\" : " + jsonString(entries[k].name) + ", \"time\" : " + jsonNumber(entries[k].time) + " }";
+        out += "    { \"name\" : " + jsonString(entries[k].name) + ", \"time\" : " + formatNumber(entries[k].time) + " }";
         out += k + 1 < entries.size() ? ",\n" : "\n";
     }
     out += "  ]\n}\n";

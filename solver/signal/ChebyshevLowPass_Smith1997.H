@@ -65,6 +65,8 @@
 \*---------------------------------------------------------------------------*/
 #pragma once
 
+#include "NumberFormat.H"   // shortNumber, for the filter's messages
+
 #include <cstdio>
 #include <string>
 
@@ -76,14 +78,6 @@
 
 namespace sph
 {
-
-//- "%.6g" text of a number, for the filter's messages and comment lines
-inline std::string shortNumber(double v)
-{
-    char buf[40];
-    std::snprintf(buf, sizeof buf, "%.6g", v);
-    return buf;
-}
 
 //- Default stopband attenuation [dB] of minimumOrder() designs (chosen so
 //  that the paper's 10 Hz / 20 Hz / 1 dB specification gives order 5)

@@ -1,5 +1,7 @@
 #include "SeriesBlocks.H"
 
+#include "NumberFormat.H"
+
 #include "PostProcessingFile.H"
 
 #include "Error.H"
@@ -50,14 +52,6 @@ void finish(SeriesBlock& b)
     }
     b.columnNames.assign(1, "Time");
     for (std::size_t k = 1; k < nCols; ++k) b.columnNames.push_back("column " + std::to_string(k + 1));
-}
-
-std::string formatNumber(double v)
-{
-    if (std::isnan(v)) return "nan";
-    char buf[40];
-    std::snprintf(buf, sizeof buf, "%.10g", v);
-    return buf;
 }
 
 void appendPadded(std::string& line, const std::string& text, std::size_t width, bool last)
@@ -182,9 +176,9 @@ void writeSeriesBlock(std::ostream& os, const SeriesBlock& b, const std::vector<
     for (std::size_t i = 0; i < b.nRows(); ++i)
     {
         row.clear();
-        appendPadded(row, formatNumber(b.time[i]), minWidth, b.values.empty());
+        appendPadded(row, columnNumber(b.time[i]), minWidth, b.values.empty());
         for (std::size_t k = 0; k < b.values.size(); ++k)
-            appendPadded(row, formatNumber(b.values[k][i]), widths[k], k + 1 == b.values.size());
+            appendPadded(row, columnNumber(b.values[k][i]), widths[k], k + 1 == b.values.size());
         row += '\n';
         os << row;
     }

@@ -109,7 +109,7 @@ void logSetup(const SphSolver& solver)
          << ", dx " << d.schemes.dx << ", h " << d.schemes.h
          << ", boundary " << m.boundary->name()
          << ", alpha " << m.viscosity.alpha << (m.viscosity.useSwitch ? " (switch)" : " (constant)")
-         << ", XSPH " << m.xsphEpsilon
+         << ", XSPH " << m.xsph.epsilon
          << ", density diffusion " << (m.diffusion ? DensityDiffusion::Coefficients::typeName : "none")
          << ", reinit " << m.reinit->describe()
          << "\nPhases:   ";

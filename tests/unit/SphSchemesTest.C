@@ -44,7 +44,7 @@ TEST(SphSchemes, DefaultsAreThePapers)
     EXPECT_DOUBLE_EQ(m.viscosity.alpha, 0.01);
     EXPECT_TRUE(m.viscosity.switched());
     EXPECT_DOUBLE_EQ(m.viscosity.eta, 0.01);
-    EXPECT_DOUBLE_EQ(m.xsphEpsilon, 0.0);
+    EXPECT_DOUBLE_EQ(m.xsph.epsilon, 0.0);
     EXPECT_DOUBLE_EQ(m.guard.minWallDistance(), 0.25);
     EXPECT_FALSE(m.sponge.active());
 }
@@ -64,7 +64,7 @@ TEST(SphSchemes, EveryChoice)
     const SphModels m = SphModels::read(s.dict);
     EXPECT_DOUBLE_EQ(m.viscosity.alpha, 0.1);
     EXPECT_FALSE(m.viscosity.switched());
-    EXPECT_DOUBLE_EQ(m.xsphEpsilon, 0.5);
+    EXPECT_DOUBLE_EQ(m.xsph.epsilon, 0.5);
     EXPECT_EQ(m.reinit->name(), "none");
     EXPECT_FALSE(m.reinit->due(20));
     ASSERT_TRUE(m.diffusion);

@@ -22,9 +22,10 @@ void updateWallPhaseStates(SolverData& d)
         {
             const Phase& ph = phases[k];
             const double r = ph.density(P.p[b]);
-            d.wallRho[b * np + k] = r;
-            d.wallC[b * np + k] = ph.soundSpeed(r);
-            d.wallM[b * np + k] = volume * ph.rho0;
+            const std::size_t q = wallPhaseIndex(b, k, np);
+            d.wallRho[q] = r;
+            d.wallC[q] = ph.soundSpeed(r);
+            d.wallM[q] = volume * ph.rho0;
         }
     }
 }

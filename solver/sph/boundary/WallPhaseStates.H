@@ -20,7 +20,7 @@
   (SolverData::wallPhases > 1); a single-phase case - also one whose
   phaseProperties lists air without air particles - never looks them up
   (no cost, bitwise unchanged).
-  Layout: index b * nPhases + k for wall particle index b (entries of fluid
+  Layout: wallPhaseIndex(b, k, nPhases) (SolverData.H) for wall particle index b (entries of fluid
   particles are unused).
 \*---------------------------------------------------------------------------*/
 #pragma once

@@ -26,7 +26,7 @@ namespace sph
 constexpr std::size_t maxRigidBodies = 8;
 
 //- The layout of one fluid particle's share of one body's load
-//  (SolverData::bodyShare): the part of its acceleration due to the body's
+//  (RigidBodies::loadShare): the part of its acceleration due to the body's
 //  particles, pressure and viscous, and their moments (r_b - X_j) x a_ab
 //  about the body's centre of mass
 namespace bodyLoad
@@ -52,6 +52,13 @@ struct BodyState
     bool haveLoad = false;              //!< computed (a step ran)
 };
 
+//- Where wall particle b's state as seen by phase k is kept in
+//  SolverData::wallRho, wallC, wallM (nPhases: SolverData::wallPhases)
+constexpr std::size_t wallPhaseIndex(std::size_t b, std::size_t k, std::size_t nPhases)
+{
+    return b * nPhases + k;
+}
+
 struct SolverData
 {
     ParticleSet p;
@@ -64,8 +71,6 @@ struct SolverData
     // they are recomputed every step after sorting)
     std::vector<double> un, vn, rhon;   //!< predicted velocity and density at n
     std::vector<double> c;              //!< sound speed at n
-    std::vector<double> k;              //!< switch of eq. (9) being computed (-> p.k)
-    std::vector<double> xu, xv;         //!< XSPH velocity correction
     std::vector<double> wax, way;       //!< part of a fluid particle's acceleration due to the
                                         //!< wall and body particles (0 for walls)
     std::vector<double> wpw;            //!< its power at the walls' velocities, sum_b a_ab . u_b
@@ -79,16 +84,13 @@ struct SolverData
     std::vector<std::int64_t> indexOfId; //!< particle id -> current index
 
     // Two-phase walls (WallPhaseStates.H): wall particle b as seen by phase k
-    // at [b * wallPhases + k]; filled only when wallPhases > 1
+    // at wallPhaseIndex(b, k, wallPhases); filled only when wallPhases > 1
     std::size_t wallPhases = 1;
     std::vector<double> wallRho, wallC, wallM;
 
-    // Rigid bodies (RigidBodies.H): bodyOfGroup[group] = body index or -1;
-    // bodyShare[(a * bodies.size() + j) * bodyLoad::size + bodyLoad::...]
-    // fluid particle a's share of body j's load
+    // Rigid bodies (RigidBodies.H): bodyOfGroup[group] = body index or -1
     std::vector<BodyState> bodies;
     std::vector<int> bodyOfGroup;
-    std::vector<double> bodyShare;
 
     CellList cells;
     std::size_t nFluid = 0, nWall = 0;
@@ -96,9 +98,8 @@ struct SolverData
     void resizeScratch()
     {
         const std::size_t n = p.size();
-        for (auto* a : {&un, &vn, &rhon, &c, &k, &xu, &xv, &wax, &way, &wpw}) a->assign(n, 0.0);
+        for (auto* a : {&un, &vn, &rhon, &c, &wax, &way, &wpw}) a->assign(n, 0.0);
         indexOfId.assign(n, -1);
-        bodyShare.assign(n * bodies.size() * bodyLoad::size, 0.0);
     }
 };
 

@@ -1,5 +1,7 @@
 #include "Cavity.H"
 
+#include "NumberFormat.H"
+
 #include "Error.H"
 
 #include <algorithm>
@@ -31,14 +33,6 @@ struct ClusterSums
     double volume = 0.0, pressure = 0.0, x = 0.0, y = 0.0;
     double yMax = -std::numeric_limits<double>::infinity();
 };
-
-//- A number for a header line: 6 significant digits (0.104, not 0.10400000000000001)
-std::string shortNumber(double v)
-{
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%g", v);
-    return buf;
-}
 
 } // namespace
 

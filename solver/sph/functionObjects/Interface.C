@@ -1,6 +1,7 @@
 #include "Interface.H"
 
 #include "Error.H"
+#include "TimeDirs.H"
 
 #include <algorithm>
 #include <cmath>
@@ -133,7 +134,8 @@ void Interface::sample(const SolverData& d)
 
 void Interface::writeVtp(const SolverData& d)
 {
-    const auto dir = output().caseDir / "postProcessing" / name() / formatNumber(output().startTime);
+    // the same directory as the function object's table (PostProcessingFile: timeName)
+    const auto dir = output().caseDir / "postProcessing" / name() / timeName(output().startTime);
     std::error_code ec;
     std::filesystem::create_directories(dir, ec);
     if (ec) throw FatalError(dir.string() + ": cannot create directory: " + ec.message());

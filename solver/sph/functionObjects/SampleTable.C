@@ -1,5 +1,7 @@
 #include "SampleTable.H"
 
+#include "NumberFormat.H"
+
 #include "Error.H"
 
 #include <algorithm>
@@ -19,13 +21,6 @@ void appendPadded(std::string& line, const std::string& text, std::size_t width,
 {
     line += text;
     if (!last) line.append(text.size() < width ? width - text.size() : 1, ' ');
-}
-
-std::string number(double v)
-{
-    char buf[40];
-    std::snprintf(buf, sizeof buf, "%.10g", v);
-    return buf;
 }
 
 std::size_t width(const std::string& column) { return std::max(minWidth, column.size() + 1); }
@@ -55,9 +50,9 @@ void SampleTable::writeRow(double time, const std::vector<double>& values)
     if (values.size() != columns_.size())
         throw FatalError(functionName_ + "/" + fileName_ + ": row has " + std::to_string(values.size())
                          + " values, the table has " + std::to_string(columns_.size()) + " columns");
-    appendPadded(text_, number(time), minWidth, values.empty());
+    appendPadded(text_, columnNumber(time), minWidth, values.empty());
     for (std::size_t k = 0; k < values.size(); ++k)
-        appendPadded(text_, number(values[k]), width(columns_[k]), k + 1 == values.size());
+        appendPadded(text_, columnNumber(values[k]), width(columns_[k]), k + 1 == values.size());
     text_ += '\n';
 }
 

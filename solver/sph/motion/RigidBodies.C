@@ -138,7 +138,7 @@ void RigidBodies::setParticleKinematics(SolverData& d, std::size_t j, double dtH
     }
 }
 
-void RigidBodies::init(SolverData& d) const
+void RigidBodies::init(SolverData& d)
 {
     d.bodies.assign(bodies_.size(), BodyState{});
     d.bodyOfGroup.assign(d.info.groupNames.size(), -1);
@@ -189,7 +189,7 @@ void RigidBodies::init(SolverData& d) const
                              "has no free body of that name under 'bodies': add it back, or restart from a "
                              "state file of makeBoundaryParticles");
     }
-    d.bodyShare.assign(d.p.size() * bodies_.size() * bodyLoad::size, 0.0);
+    loadShare_.assign(d.p.size() * bodies_.size() * bodyLoad::size, 0.0);
     d.info.bodies.clear();
     for (const auto& s : d.bodies)
         if (s.free)
@@ -206,7 +206,7 @@ void RigidBodies::collectLoads(SolverData& d) const
     for (std::size_t a = 0; a < P.size(); ++a)
     {
         if (!P.isFluid(a)) continue;
-        const double* s = d.bodyShare.data() + a * nq;
+        const double* s = loadShare_.data() + a * nq;
         for (std::size_t q = 0; q < nq; ++q) sum[q] += P.m[a] * s[q];
     }
     for (std::size_t j = 0; j < nb; ++j)

@@ -89,6 +89,9 @@ public:
 
 private:
     std::vector<Body> bodies_;
+    //- Each fluid particle's share of each body's load, written by the pair
+    //  loop (RigidBodyLoads.H): [(a * size() + j) * bodyLoad::size + bodyLoad::...]
+    std::vector<double> loadShare_;
 
     //- Prescribed body j's kinematics at time t into d.bodies[j]
     void setPrescribedState(SolverData& d, std::size_t j, double t) const;
@@ -111,9 +114,12 @@ public:
 
     //- Set up d.bodies (from d.info.bodies when the state file has them, else
     //  from the dictionary), d.bodyOfGroup, and the particles' kinematics
-    void init(SolverData& d) const;
+    void init(SolverData& d);
 
-    //- The fluid's load on each body from d.bodyShare (serial: the same sum
+    //- The pair loop's output: each fluid particle's share of the loads
+    std::vector<double>& loadShare() { return loadShare_; }
+
+    //- The fluid's load on each body from loadShare (serial: the same sum
     //  at any thread count)
     void collectLoads(SolverData& d) const;
 

@@ -18,6 +18,7 @@
 #include "DensityDiffusion_MolteniColagrossi2009.H"
 #include "SolverData.H"
 #include "WendlandC2_Wendland1995.H"
+#include "Xsph_Monaghan1994.H"
 
 namespace sph
 {
@@ -33,7 +34,9 @@ struct PairTermSelection
     //- artificial viscosity (always), its switch if viscosity->switched()
     const ArtificialViscosity::Coefficients* viscosity = nullptr;
     const DensityDiffusion::Coefficients* diffusion = nullptr;   //!< null: none
-    double xsphEpsilon = 0.0;       //!< 0: no XSPH
+    XsphCorrection* xsph = nullptr;                //!< null or epsilon 0: no XSPH
+    double* kNext = nullptr;                       //!< the switch's k^{n+1}
+    std::vector<double>* bodyLoads = nullptr;      //!< RigidBodies::loadShare
 };
 
 //- drho, the accelerations and their wall and body shares, XSPH and the

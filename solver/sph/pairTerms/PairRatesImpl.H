@@ -79,10 +79,10 @@ void computePairRates(SolverData& d, const Kernel& K, const PairTermSelection& s
             Always{[&] { return ArtificialViscosity(d, h, av); }},
             Optional{s.laminar, [&] { return LaminarViscosity(d, h, av.eta); }},
             Always{[&] { return PressureGradient(d); }},
-            Optional{s.rigidBodies, [&] { return RigidBodyLoads(d); }},
-            Optional{av.switched(), [&] { return ViscositySwitch(d, h); }},
+            Optional{s.rigidBodies, [&] { return RigidBodyLoads(d, *s.bodyLoads); }},
+            Optional{av.switched(), [&] { return ViscositySwitch(h, s.kNext); }},
             Optional{s.diffusion != nullptr, [&] { return DensityDiffusion(d, h, *s.diffusion); }},
-            Optional{s.xsphEpsilon > 0.0, [&] { return Xsph<Kernel>(d, K, s.xsphEpsilon); }});
+            Optional{s.xsph && s.xsph->active(), [&] { return Xsph<Kernel>(d, K, *s.xsph); }});
 }
 
 } // namespace sph

@@ -16,6 +16,7 @@
 #include "PairLoop.H"
 
 #include <stdexcept>
+#include <vector>
 
 namespace sph
 {
@@ -34,9 +35,11 @@ struct RigidBodyLoads
     const double* y;
     double* share;
 
-    explicit RigidBodyLoads(SolverData& d)
+    //- Writes into loadShare (RigidBodies::loadShare: bodyLoad::size per
+    //  body per particle)
+    RigidBodyLoads(const SolverData& d, std::vector<double>& loadShare)
     :   nb(d.bodies.size()), bodyOfGroup(d.bodyOfGroup.data()), group(d.p.group.data()),
-        x(d.p.x.data()), y(d.p.y.data()), share(d.bodyShare.data())
+        x(d.p.x.data()), y(d.p.y.data()), share(loadShare.data())
     {
         // RigidBodies::fromDictionary refuses more, naming the dictionary
         if (nb > maxRigidBodies) throw std::logic_error("RigidBodyLoads: more rigid bodies than maxRigidBodies");

@@ -45,8 +45,8 @@ inline double viscositySwitch(double Lxx, double Lxy, double Lyx, double Lyy, do
     return div / (div + std::sqrt(SS) + floor);
 }
 
-//- The pair term: L_a summed with the rates, k_a^{n+1} written to
-//  SolverData::k (the solver makes it the particles' k after the loop)
+//- The pair term: L_a summed with the rates, k_a^{n+1} written to kNext
+//  (the solver's buffer, which becomes the particles' k after the loop)
 struct ViscositySwitch
 {
     static constexpr bool onWalls = false;
@@ -55,7 +55,7 @@ struct ViscositySwitch
     double floorC;
     double* kNext;
 
-    ViscositySwitch(SolverData& d, double h) : floorC(1e-4 / h), kNext(d.k.data()) {}
+    ViscositySwitch(double h, double* next) : floorC(1e-4 / h), kNext(next) {}
 
     SPH_PAIR_INLINE void pair(const PairParticle&, const Pair& q, Local& l, SharedSums&) const
     {

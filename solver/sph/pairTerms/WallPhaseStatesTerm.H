@@ -34,7 +34,7 @@ struct WallPhaseStatesTerm
     {
         if (q.wall)
         {
-            const std::size_t i = q.b * nPhases + static_cast<std::size_t>(a.phase);
+            const std::size_t i = wallPhaseIndex(q.b, static_cast<std::size_t>(a.phase), nPhases);
             q.mb = m[i]; q.rb = rho[i]; q.cb = c[i];
         }
     }

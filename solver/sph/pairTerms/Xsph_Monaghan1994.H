@@ -26,17 +26,31 @@
 
 #include "PairLoop.H"
 
+#include <vector>
+
 namespace sph
 {
 
-//- `XSPH { epsilon ...; }` of system/sphSchemes; absent: off (epsilon 0)
-inline double readXsphEpsilon(const Dictionary& sphSchemes)
+//- The model: `XSPH { epsilon ...; }` of system/sphSchemes (absent: off,
+//  epsilon 0) and the correction of each fluid particle, which the drift
+//  of eq. (13) adds to its velocity
+struct XsphCorrection
 {
-    const Dictionary* x = sphSchemes.findDict("XSPH");
-    if (!x) return 0.0;
-    x->checkKeys({"epsilon"});
-    return x->getInRange<double>("epsilon", 0.0, 1.0);
-}
+    double epsilon = 0.0;
+    std::vector<double> u, v;
+
+    bool active() const { return epsilon > 0.0; }
+    static XsphCorrection read(const Dictionary& sphSchemes)
+    {
+        XsphCorrection c;
+        if (const Dictionary* x = sphSchemes.findDict("XSPH"))
+        {
+            x->checkKeys({"epsilon"});
+            c.epsilon = x->getInRange<double>("epsilon", 0.0, 1.0);
+        }
+        return c;
+    }
+};
 
 template<class Kernel>
 struct Xsph
@@ -51,9 +65,10 @@ struct Xsph
     double* xu;
     double* xv;
 
-    Xsph(SolverData& d, const Kernel& k, double epsilon)
-    :   K(k), eps(epsilon), phase(d.p.phase.data()), kind(d.p.kind.data()),
-        xu(d.xu.data()), xv(d.xv.data())
+    //- Writes into c.u, c.v (sized with the particles)
+    Xsph(const SolverData& d, const Kernel& k, XsphCorrection& c)
+    :   K(k), eps(c.epsilon), phase(d.p.phase.data()), kind(d.p.kind.data()),
+        xu(c.u.data()), xv(c.v.data())
     {}
 
     SPH_PAIR_INLINE void pair(const PairParticle& a, const Pair& q, Local& l, SharedSums&) const

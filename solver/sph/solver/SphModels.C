@@ -1,7 +1,5 @@
 #include "SphModels.H"
 
-#include "Xsph_Monaghan1994.H"
-
 namespace sph
 {
 
@@ -13,7 +11,7 @@ SphModels SphModels::read(const Dictionary& sphSchemes)
     m.reinit = DensityReinitialisation::New(sphSchemes);
     m.viscosity = ArtificialViscosity::Coefficients::read(sphSchemes);
     m.diffusion = DensityDiffusion::New(sphSchemes);
-    m.xsphEpsilon = readXsphEpsilon(sphSchemes);
+    m.xsph = XsphCorrection::read(sphSchemes);
     if (const Dictionary* sp = sphSchemes.findDict("sponge")) m.sponge = SpongeLayers::fromDictionary(*sp);
     return m;
 }

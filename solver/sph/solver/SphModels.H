@@ -15,6 +15,7 @@
 #include "DensityReinitialisation.H"
 #include "SpongeLayers.H"
 #include "WallPenetrationGuard.H"
+#include "Xsph_Monaghan1994.H"
 
 #include <memory>
 
@@ -28,7 +29,7 @@ struct SphModels
     std::unique_ptr<DensityReinitialisation> reinit;
     ArtificialViscosity::Coefficients viscosity;
     std::unique_ptr<DensityDiffusion::Coefficients> diffusion;   //!< null: none
-    double xsphEpsilon = 0.0;                                    //!< 0: no XSPH
+    XsphCorrection xsph;                                         //!< epsilon 0: no XSPH
     SpongeLayers sponge;
 
     //- Every model of the sphSchemes dictionary (an empty one: the defaults)

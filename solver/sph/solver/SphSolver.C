@@ -50,6 +50,9 @@ SphSolver::SphSolver(ParticleSet particles, StateInfo info, SphSchemes schemes,
     updateParticleIndex(d_);
 
     models_ = SphModels::read(d_.schemes.dict);
+    models_.xsph.u.assign(P.size(), 0.0);
+    models_.xsph.v.assign(P.size(), 0.0);
+    kNext_.assign(P.size(), 1.0);
     models_.boundary->init(d_);
     models_.guard.init(d_);
 
@@ -196,11 +199,13 @@ void SphSolver::forces()
     terms.rigidBodies = bodies_.active();
     terms.viscosity = &models_.viscosity;
     terms.diffusion = models_.diffusion.get();
-    terms.xsphEpsilon = models_.xsphEpsilon;
+    terms.xsph = &models_.xsph;
+    terms.kNext = kNext_.data();
+    terms.bodyLoads = &bodies_.loadShare();
     // without the switch every particle has k = 1 (the constant-coefficient viscosity)
-    if (!models_.viscosity.switched()) std::fill(d_.k.begin(), d_.k.end(), 1.0);
+    if (!models_.viscosity.switched()) std::fill(kNext_.begin(), kNext_.end(), 1.0);
     withKernel(d_.schemes.kernel, d_.schemes.h, [&](const auto& K) { computePairRates(d_, K, terms); });
-    d_.p.k.swap(d_.k);   // k^{n+1} for the next step (lagged switch)
+    d_.p.k.swap(kNext_);   // k^{n+1} for the next step (lagged switch)
 
     // what the walls give the fluid at level n (serial: the same sum at any
     // thread count, so the state's running totals restart bitwise)
@@ -272,7 +277,7 @@ void SphSolver::integrate(double dt)
     auto& P = d_.p;
     const double dtAvg = 0.5 * (d_.info.dt + dt);
     const bool dyn = models_.boundary->wallsIntegrateDensity();
-    const bool xsph = models_.xsphEpsilon > 0.0;
+    const bool xsph = models_.xsph.active();
     const std::size_t n = P.size();
     const SpongeLayers& sponge = models_.sponge;
     const bool damp = sponge.active();
@@ -295,7 +300,7 @@ void SphSolver::integrate(double dt)
             P.v[i] *= f;
         }
         P.rho[i] += dtAvg * P.drho[i];                     // eq. (11)
-        const double cu = xsph ? d_.xu[i] : 0.0, cv = xsph ? d_.xv[i] : 0.0;
+        const double cu = xsph ? models_.xsph.u[i] : 0.0, cv = xsph ? models_.xsph.v[i] : 0.0;
         P.x[i] += (P.u[i] + cu) * dt;                      // eq. (13) + XSPH
         P.y[i] += (P.v[i] + cv) * dt;
     }

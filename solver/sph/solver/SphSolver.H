@@ -59,6 +59,7 @@ class SphSolver
 {
     SolverData d_;
     SphModels models_;   //!< the models of system/sphSchemes
+    std::vector<double> kNext_;   //!< the switch's k^{n+1}, swapped with the particles' k
     // motion of walls and bodies (constant/motionProperties)
     PrescribedMotion motion_;
     RigidBodies bodies_;
