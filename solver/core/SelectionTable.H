@@ -101,6 +101,23 @@ public:
         return d.found(key) || deflt.empty() ? d.getChoice(key, types()) : deflt;
     }
 
+    //- The model of the sub-dictionary `name` of parent, constructed from it
+    //  (the first of Args; rest: the others): its `type`, with the keys of
+    //  every type and `common` accepted; the defaultType from an empty
+    //  dictionary when there is no such sub-dictionary (null if defaultType
+    //  is empty: the family is optional)
+    template<class... Rest>
+    std::unique_ptr<Base> select(const Dictionary& parent, const std::string& name, const std::string& defaultType,
+                                 const std::vector<std::string>& common, Rest&&... rest) const
+    {
+        static const Dictionary none;
+        const Dictionary* d = parent.findDict(name);
+        if (!d) return defaultType.empty() ? nullptr : make(defaultType, none, std::forward<Rest>(rest)...);
+        const std::string type = d->getChoice("type", types());
+        d->checkKeys(keys(common));
+        return make(type, *d, std::forward<Rest>(rest)...);
+    }
+
     //- Construct the model of the given type
     std::unique_ptr<Base> make(const std::string& type, Args... args) const
     {

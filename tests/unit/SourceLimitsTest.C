@@ -6,7 +6,8 @@
 // start of a line: a '{' alone in column 0 that follows a signature (not a
 // namespace, class, struct, enum or an initializer), up to the next '}' in
 // column 0; its length counts from the first line of the signature (after
-// the previous blank line, comment or closing brace) to that '}'. Member
+// the previous blank line, comment or closing brace) to that '}'; a class
+// template's body is not a function. Member
 // functions defined inside a class are indented and not counted: they are
 // the one-line kind.
 #include <gtest/gtest.h>
@@ -63,10 +64,11 @@ std::string longFunctions(const std::vector<std::string>& lines, const std::stri
         }
         if (s == i) continue;
         const std::string head = trimmed(lines[s]);
-        if (startsWith(head, "namespace") || startsWith(head, "class") || startsWith(head, "struct")
-            || startsWith(head, "enum") || startsWith(head, "union") || startsWith(head, "extern")
-            || trimmed(lines[i - 1]).back() == '=')
-            continue;
+        bool scope = trimmed(lines[i - 1]).back() == '=';   // an initializer
+        for (std::size_t k = s; k < i && !scope; ++k)       // a (template) class, namespace, ...
+            for (const char* w : {"namespace", "class", "struct", "enum", "union", "extern"})
+                scope = scope || startsWith(trimmed(lines[k]), w);
+        if (scope) continue;
         std::size_t e = i + 1;
         while (e < lines.size() && !startsWith(lines[e], "}")) ++e;
         const int n = static_cast<int>(e - s + 1);
@@ -109,6 +111,10 @@ TEST(SourceLimits, TheCheckFindsALongFunction)
     };
     EXPECT_NE(longFunctions(function(77), "x.C").find("x.C:3: 81 lines: double f(int a,"), std::string::npos);
     EXPECT_EQ(longFunctions(function(76), "x.C"), "");
+    std::vector<std::string> tc = {"template<class T>", "class Table", "{"};
+    for (int k = 0; k < 100; ++k) tc.push_back("    T t;");
+    tc.push_back("};");
+    EXPECT_EQ(longFunctions(tc, "t.H"), "");
     std::vector<std::string> ns = {"namespace sph", "{"};
     for (int k = 0; k < 100; ++k) ns.push_back("void g();");
     ns.push_back("}");

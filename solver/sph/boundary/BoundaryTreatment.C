@@ -17,11 +17,7 @@ const BoundaryTreatment::Table& BoundaryTreatment::table()
 
 std::unique_ptr<BoundaryTreatment> BoundaryTreatment::New(const Dictionary& sphSchemes)
 {
-    if (!sphSchemes.found("boundary")) return table().make(PressureInterpolationBoundary_Gong2016::typeName, Dictionary());
-    const Dictionary& b = sphSchemes.subDict("boundary");
-    const std::string type = b.getChoice("type", table().types());
-    b.checkKeys(table().keys(commonKeys()));
-    return table().make(type, b);
+    return table().select(sphSchemes, "boundary", PressureInterpolationBoundary_Gong2016::typeName, commonKeys());
 }
 
 } // namespace sph

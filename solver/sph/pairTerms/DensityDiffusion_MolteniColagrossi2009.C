@@ -20,13 +20,9 @@ const DensityDiffusion::Table& DensityDiffusion::table()
 
 std::unique_ptr<DensityDiffusion::Coefficients> DensityDiffusion::New(const Dictionary& sphSchemes)
 {
-    const Dictionary* r = sphSchemes.findDict("densityDiffusion");
-    if (!r) return nullptr;
-    const std::string type = r->getChoice("type", table().types());
-    // keys of every type are known keys: a case switches `type` and keeps
-    // the other type's coefficients (OpenFOAM habit)
-    r->checkKeys(table().keys());
-    return table().make(type, *r);
+    // none when absent; keys of every type are known keys: a case switches
+    // `type` and keeps the other type's coefficients (OpenFOAM habit)
+    return table().select(sphSchemes, "densityDiffusion", "", {"type"});
 }
 
 } // namespace sph

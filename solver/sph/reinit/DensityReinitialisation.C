@@ -16,11 +16,7 @@ const DensityReinitialisation::Table& DensityReinitialisation::table()
 
 std::unique_ptr<DensityReinitialisation> DensityReinitialisation::New(const Dictionary& sphSchemes)
 {
-    const Dictionary* r = sphSchemes.findDict("densityReinitialisation");
-    if (!r) return table().make(MlsReinit_ColagrossiLandrini2003::typeName, Dictionary());
-    const std::string type = r->getChoice("type", table().types());
-    r->checkKeys(table().keys());
-    return table().make(type, *r);
+    return table().select(sphSchemes, "densityReinitialisation", MlsReinit_ColagrossiLandrini2003::typeName, {"type"});
 }
 
 } // namespace sph

@@ -56,18 +56,8 @@ SphSolver::SphSolver(ParticleSet particles, StateInfo info, SphSchemes schemes,
     models_.boundary->init(d_);
     models_.guard.init(d_);
 
-    // phases present (fluid, and the walls' for dynamic walls: their pressure
-    // follows their own EOS from the continuity of all their neighbours)
-    std::vector<std::size_t> nFluidOf(d_.phases.size(), 0), nWallOf(d_.phases.size(), 0);
-    for (std::size_t i = 0; i < P.size(); ++i)
-        ++(P.isFluid(i) ? nFluidOf : nWallOf)[static_cast<std::size_t>(P.phase[i])];
-    const auto nFluidPhases = std::count_if(nFluidOf.begin(), nFluidOf.end(), [](std::size_t c) { return c > 0; });
-    const bool dynamicWalls = models_.boundary->wallsIntegrateDensity();
     for (const auto& ph : d_.phases.phases()) laminar_ = laminar_ || ph.nu > 0.0;
-    if (nFluidPhases > 1)
-        for (std::size_t k = 0; k < nFluidOf.size(); ++k)
-            if (nFluidOf[k] > 0 || (dynamicWalls && nWallOf[k] > 0))
-                interfaceModulus_ = std::max(interfaceModulus_, d_.phases[k].gamma * d_.phases[k].B);
+    timeStep_.init(d_, models_.boundary->wallsIntegrateDensity());
 }
 
 SphSolver SphSolver::fromCase(const std::filesystem::path& caseDir, ParticleSet p, StateInfo info)
@@ -124,36 +114,6 @@ void SphSolver::setDomain()
     d_.cells.setDomain(x0, y0, x1, y1, d_.schemes.support());
 }
 
-double SphSolver::maxDeltaT(double maxCo) const
-{
-    const auto& P = d_.p;
-    const auto& phases = d_.phases.phases();
-    const double h = d_.schemes.h;
-    const double gmag = std::hypot(d_.g[0], d_.g[1]);
-    double minCfl = std::numeric_limits<double>::max();
-    double maxAcc = gmag;
-    double maxNu = 0.0;
-    for (const auto& ph : phases) maxNu = std::max(maxNu, ph.nu);
-    const std::size_t n = P.size();
-    const double K = interfaceModulus_;
-    #pragma omp parallel for reduction(min : minCfl) reduction(max : maxAcc) schedule(static)
-    for (std::size_t i = 0; i < n; ++i)
-    {
-        if (!P.isFluid(i)) continue;
-        double c = phases[P.phase[i]].soundSpeed(P.rho[i]);
-        // two phases: a light particle next to a stiff phase oscillates with
-        // c^2 ~ K_stiff / rho_light (see the header)
-        if (K > 0.0) c = std::max(c, std::sqrt(K / P.rho[i]));
-        const double uu = std::hypot(P.u[i], P.v[i]);
-        minCfl = std::min(minCfl, h / (c + uu));
-        maxAcc = std::max(maxAcc, std::hypot(P.ax[i], P.ay[i]));
-    }
-    double dt = maxCo * minCfl;                                   // eq. (14)
-    if (maxAcc > 0) dt = std::min(dt, 0.25 * std::sqrt(h / maxAcc));  // body force (Monaghan 1992)
-    if (maxNu > 0) dt = std::min(dt, 0.125 * h * h / maxNu);       // viscous diffusion
-    return dt;
-}
-
 void SphSolver::preSolve()
 {
     auto& P = d_.p;
@@ -187,13 +147,13 @@ void SphSolver::preSolve()
 void SphSolver::boundaryPressure()
 {
     models_.boundary->updateWalls(d_);
-    if (interfaceModulus_ > 0.0) updateWallPhaseStates(d_);   // fluid of more than one phase
+    if (timeStep_.multiPhase()) updateWallPhaseStates(d_);   // fluid of more than one phase
 }
 
 void SphSolver::forces()
 {
     PairTermSelection terms;
-    terms.wallPhaseStates = interfaceModulus_ > 0.0;   // fluid of more than one phase
+    terms.wallPhaseStates = timeStep_.multiPhase();
     terms.wallContinuity = models_.boundary->wallsIntegrateDensity();
     terms.laminar = laminar_;
     terms.rigidBodies = bodies_.active();

@@ -12,22 +12,7 @@
       integrate(dt)         leapfrog eqs. (11)-(13), divergence checks
       postSolve()           MLS density re-initialisation every N steps
 
-  Time step with two phases. Continuity (eq. 3) runs over all neighbours,
-  so moving a light (air) particle compresses its heavy (water) neighbours
-  by as much as a water particle would, and their pressure pushes it back
-  with the water's bulk modulus over the air's density: the interface
-  oscillates with c_i^2 ~ gamma_w B_w / rho_air, faster than either sound
-  speed (water 140 m/s, air 376 m/s with B = 101325 Pa; c_i = 4400 m/s for
-  B_w = 2.8e6). When particles of more than one phase are present, each
-  particle's CFL speed is max(c_a, sqrt(K / rho_a)), K the largest gamma B of
-  the phases present (and of the walls' phase with dynamic walls, whose EOS
-  pushes the same way). Measured on a water-under-air column (1 m tank,
-  0.6 m water, dx 0.025, chi 1000, B_w 2.8e6, pressureInterpolation):
-  with the air's own sound speed at maxCo 0.3, B_air = 101325 diverges in
-  13 steps and B_air = 2.8e6 runs but pumps the air to 90 m/s and the bottom
-  pressure to 25x hydrostatic by 0.05 s; maxCo 0.1 (B_air 2.8e6) and 0.03
-  (101325) on the air's sound speed - about 0.3 on c_i - keep the air below
-  2 m/s and the interface in place.
+  The time step's limits are StableTimeStep.H's.
 
   State between steps (what a restart needs, all in the ParticleSet):
   r^n, u^{n-1/2}, rho^{n-1/2}, a^{n-1}, drho^{n-1}, and dt^{n-1} in StateInfo.
@@ -39,6 +24,7 @@
 #include "RigidBodies.H"
 #include "SolverData.H"
 #include "SphModels.H"
+#include "StableTimeStep.H"
 
 #include <cstdint>
 #include <filesystem>
@@ -64,10 +50,7 @@ class SphSolver
     PrescribedMotion motion_;
     RigidBodies bodies_;
     double densityMin_ = 0.5, densityMax_ = 2.0;   //!< sane range of rho/rho0
-    //- Two-phase interface stiffness: max gamma_k B_k over the phases that
-    //  have particles (and the walls' phase for dynamic walls), when a case
-    //  has particles of more than one phase; 0 otherwise (see maxDeltaT)
-    double interfaceModulus_ = 0.0;
+    StableTimeStep timeStep_;   //!< the step's limits (and whether the fluid has several phases)
     bool laminar_ = false;   //!< a phase has nu > 0 (laminar viscosity in the pair loop)
 
     void setDomain();
@@ -92,7 +75,8 @@ public:
     //  and constant/motionProperties (optional: motion, bodies)
     static SphSolver fromCase(const std::filesystem::path& caseDir, ParticleSet p, StateInfo info);
 
-    double maxDeltaT(double maxCo) const;
+    //- The largest stable step at this level (StableTimeStep.H)
+    double maxDeltaT(double maxCo) const { return timeStep_.maxDeltaT(d_, maxCo); }
     void preSolve();
     void boundaryPressure();
     void forces();
