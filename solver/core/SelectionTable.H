@@ -72,8 +72,6 @@ public:
     :   family_(std::move(family)), entries_(std::move(entries))
     {}
 
-    const std::string& family() const { return family_; }
-
     std::vector<std::string> types() const
     {
         std::vector<std::string> t;
@@ -88,17 +86,6 @@ public:
             for (const auto& k : e.keys)
                 if (std::find(common.begin(), common.end(), k) == common.end()) common.push_back(k);
         return common;
-    }
-
-    bool has(const std::string& type) const
-    {
-        return std::any_of(entries_.begin(), entries_.end(), [&](const Entry& e) { return e.type == type; });
-    }
-
-    //- The type named by `key` of d (deflt if absent): an error if unknown
-    std::string typeOf(const Dictionary& d, const std::string& deflt, const std::string& key = "type") const
-    {
-        return d.found(key) || deflt.empty() ? d.getChoice(key, types()) : deflt;
     }
 
     //- The model of the sub-dictionary `name` of parent, constructed from it

@@ -38,8 +38,6 @@ public:
     //- The clock of a run that starts at time t0, step step0
     TimeControl(const ControlDict& ctrl, double t0, std::int64_t step0);
 
-    const ControlDict& controlDict() const { return ctrl_; }
-
     //- Whether a step remains before endTime
     bool running(double t) const { return t < ctrl_.endTime - eps_; }
     //- Whether t is the end time

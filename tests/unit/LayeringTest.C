@@ -10,6 +10,8 @@
 // the test maps each project header to its folder and checks every
 // #include "..." of every file under solver/ and utilities/. A folder that is
 // not in the table fails the test: a new folder must be given its level.
+#include "TmpDir.H"
+
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -18,8 +20,6 @@
 #include <regex>
 #include <sstream>
 #include <string>
-
-#include <unistd.h>
 
 namespace fs = std::filesystem;
 
@@ -116,13 +116,13 @@ TEST(Layering, TheCheckFindsAnUpwardInclude)
     const auto folders = headerFolders();
     EXPECT_EQ(folders.at("SphSolver.H"), "solver/sph/solver");
     EXPECT_EQ(folders.at("SolverData.H"), "solver/sph/fields");
-    const fs::path file = fs::temp_directory_path() / ("sphLayering" + std::to_string(::getpid()) + ".H");
+    const sphtest::TmpDir tmp("sphLayering");
+    const fs::path file = tmp.path / "Upward.H";
     {
         std::ofstream out(file);
         out << "#pragma once\n#include \"SolverData.H\"\n#include <vector>\n  #include \"SphSolver.H\"\n";
     }
     const std::string v = upwardIncludes(file, "solver/sph/boundary", folders);
-    fs::remove(file);
     EXPECT_NE(v.find(":4: includes SphSolver.H of solver/sph/solver (level 6 > 4)"), std::string::npos) << v;
     EXPECT_EQ(v.find("SolverData.H"), std::string::npos) << v;
     EXPECT_NE(upwardIncludes(file, "solver/sph/nowhere", folders).find("has no level"), std::string::npos);

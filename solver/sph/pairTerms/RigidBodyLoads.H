@@ -25,7 +25,7 @@ struct RigidBodyLoads
 {
     static constexpr bool onWalls = false;
     static constexpr std::size_t maxLoads = bodyLoad::size * maxRigidBodies;
-    struct Local { double s[maxLoads] = {}; };
+    struct Local { double s[maxLoads]; };   //!< the first bodyLoad::size * nb used
 
     std::size_t nb;
     double cx[maxRigidBodies] = {}, cy[maxRigidBodies] = {};
@@ -44,6 +44,14 @@ struct RigidBodyLoads
         // RigidBodies::fromDictionary refuses more, naming the dictionary
         if (nb > maxRigidBodies) throw std::logic_error("RigidBodyLoads: more rigid bodies than maxRigidBodies");
         for (std::size_t j = 0; j < nb; ++j) { cx[j] = d.bodies[j].X[0]; cy[j] = d.bodies[j].X[1]; }
+    }
+
+    //- Zero only the bodies' entries (per fluid particle per step)
+    SPH_PAIR_INLINE Local start(const PairParticle&) const
+    {
+        Local l;
+        for (std::size_t k = 0; k < bodyLoad::size * nb; ++k) l.s[k] = 0.0;
+        return l;
     }
 
     SPH_PAIR_INLINE void pair(const PairParticle&, const Pair& q, Local& l, SharedSums&) const

@@ -47,7 +47,6 @@ public:
     void init(const SolverData& d, bool dynamicWalls);
     //- Whether the fluid has particles of more than one phase
     bool multiPhase() const { return interfaceModulus_ > 0.0; }
-    double interfaceModulus() const { return interfaceModulus_; }
     //- The largest stable step with the CFL coefficient maxCo
     double maxDeltaT(const SolverData& d, double maxCo) const;
 };
