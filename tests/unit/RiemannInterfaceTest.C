@@ -184,3 +184,35 @@ TEST(RiemannInterface, TwoLayerColumnStaysAtRestAtTheSinglePhaseStep)
     EXPECT_NEAR(bottomAir, bottomAir0, 0.25 * dx);
     EXPECT_LT(s.timeIndex(), 5000);   // the single-phase step
 }
+
+// XSPH { phases (water); }: the air gets no correction, the water its
+// own; an unknown phase is an error naming sphSchemes' key and the closest.
+TEST(RiemannInterface, XsphLimitedToTheListedPhases)
+{
+    SphSolver s = column("Rezavand2020", 14000, {0, 0}, "XSPH { epsilon 0.5; phases (water); }");
+    auto& P = s.data().p;
+    for (std::size_t i = 0; i < P.size(); ++i)
+        if (P.kind[i] == 0) P.u[i] = 0.1 * std::sin(37.0 * P.x[i] + 11.0 * P.y[i]);   // rough: XSPH is non-zero
+    s.preSolve();
+    s.boundaryPressure();
+    s.forces();
+    double air = 0.0, water = 0.0;
+    for (std::size_t i = 0; i < P.size(); ++i)
+    {
+        if (P.kind[i] != 0) continue;
+        (P.phase[i] == 1 ? air : water) += std::abs(s.models().xsph.u[i]);
+    }
+    EXPECT_EQ(air, 0.0);
+    EXPECT_GT(water, 0.0);
+    try
+    {
+        column("Rezavand2020", 14000, {0, 0}, "XSPH { epsilon 0.5; phases (watr); }");
+        FAIL() << "no error";
+    }
+    catch (const FatalError& e)
+    {
+        const std::string w = e.what();
+        EXPECT_NE(w.find("XSPH/phases"), std::string::npos) << w;
+        EXPECT_NE(w.find("did you mean 'water'"), std::string::npos) << w;
+    }
+}

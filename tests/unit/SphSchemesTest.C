@@ -161,7 +161,7 @@ TEST(SphSchemes, EveryFamilyHasATable)
     EXPECT_EQ(StableTimeStep::table().types(), (std::vector<std::string>{"Gong2016"}));
     EXPECT_EQ(RiemannInterface::table().types(), (std::vector<std::string>{"ColagrossiLandrini2003", "Rezavand2020"}));
     EXPECT_EQ(DensityDiffusion::table().types(), (std::vector<std::string>{"none", "MolteniColagrossi2009"}));
-    EXPECT_EQ(DensityReinitialisation::table().types(), (std::vector<std::string>{"MLS", "none"}));
+    EXPECT_EQ(DensityReinitialisation::table().types(), (std::vector<std::string>{"MLS", "none", "lightPhaseSummation"}));
     // a sub-dictionary without `type` is its family's default
     const SphModels m = SphModels::read(parse("particleSpacing 0.01; boundary { sensorRadius 3; }").dict);
     EXPECT_EQ(m.boundary->name(), "pressureInterpolation");

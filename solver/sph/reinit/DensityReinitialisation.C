@@ -1,5 +1,6 @@
 #include "DensityReinitialisation.H"
 
+#include "LightPhaseSummation_Rezavand2020.H"
 #include "MlsReinit_ColagrossiLandrini2003.H"
 
 namespace sph
@@ -10,6 +11,7 @@ const DensityReinitialisation::Table& DensityReinitialisation::table()
     static const Table t("densityReinitialisation", {
         Table::model<MlsReinit_ColagrossiLandrini2003>(),
         Table::model<NoReinitialisation>(),
+        Table::model<LightPhaseSummation_Rezavand2020>(),
     });
     return t;
 }

@@ -7,6 +7,8 @@
 
   - MLS    MlsReinit_ColagrossiLandrini2003.H (default: the paper's, every 20 steps)
   - none   NoReinitialisation (below)
+  - lightPhaseSummation  LightPhaseSummation_Rezavand2020.H (the air's density by
+           summation every step, MLS for the water)
 
   Each method reads its own coefficients from that dictionary. Called by
   the solver after a step (the stage, not a pair term).

@@ -50,8 +50,7 @@ SphSolver::SphSolver(ParticleSet particles, StateInfo info, SphSchemes schemes,
     updateParticleIndex(d_);
 
     models_ = SphModels::read(d_.schemes.dict);
-    models_.xsph.u.assign(P.size(), 0.0);
-    models_.xsph.v.assign(P.size(), 0.0);
+    models_.xsph.init(d_.schemes.dict, d_.phases, P.size());
     kNext_.assign(P.size(), 1.0);
     models_.boundary->init(d_);
     models_.guard.init(d_);

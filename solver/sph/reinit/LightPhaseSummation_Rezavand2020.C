@@ -1,0 +1,63 @@
+#include "LightPhaseSummation_Rezavand2020.H"
+
+#include "DidYouMean.H"
+#include "Kernels.H"
+#include "MlsReinit_ColagrossiLandrini2003.H"
+
+#include <algorithm>
+
+namespace sph
+{
+
+LightPhaseSummation_Rezavand2020::LightPhaseSummation_Rezavand2020(const Dictionary& coeffs)
+:   coeffs_(coeffs)
+{
+    if (coeffs.found("phases"))
+    {
+        phaseNames_ = coeffs.get<std::vector<std::string>>("phases");
+        if (phaseNames_.empty()) coeffs.fatal("phases", "lists no phase (leave it out for every phase but the densest)");
+    }
+    mlsInterval_ = coeffs.getOrDefaultInRange<int>("mlsInterval", mlsInterval_, 0, 1000000);
+}
+
+void LightPhaseSummation_Rezavand2020::resolve(const SolverData& d)
+{
+    const std::size_t nPh = d.phases.size();
+    onPhase_.assign(nPh, 0);
+    if (phaseNames_.empty())
+    {
+        const int dense = d.phases.liquid();
+        for (std::size_t i = 0; i < nPh; ++i) onPhase_[i] = static_cast<int>(i) != dense;
+    }
+    const std::vector<std::string> known = d.phases.names();
+    for (const auto& n : phaseNames_)
+    {
+        if (std::find(known.begin(), known.end(), n) == known.end())
+            coeffs_.fatal("phases", "unknown phase '" + n + "' (constant/phaseProperties: "
+                                    + joinWords(known) + ")" + didYouMean(n, known));
+        onPhase_[static_cast<std::size_t>(d.phases.index(n))] = 1;
+    }
+    withKernel(d.schemes.kernel, d.schemes.h,
+               [&](const auto& K) { sigma0_ = latticeKernelSum(K, d.schemes.dx); });
+}
+
+void LightPhaseSummation_Rezavand2020::apply(SolverData& d)
+{
+    if (onPhase_.size() != d.phases.size()) resolve(d);
+    withKernel(d.schemes.kernel, d.schemes.h, [&](const auto& K) {
+        // MLS first (it fits every phase on its own); the summed phases are then overwritten
+        if (mlsInterval_ > 0 && d.info.step % mlsInterval_ == 0) mlsReinitialise(d, K, buf_);
+        sumLightPhaseDensity(d, K, sigma0_, onPhase_);
+    });
+}
+
+std::string LightPhaseSummation_Rezavand2020::describe() const
+{
+    std::string s = "summation for ";
+    s += phaseNames_.empty() ? std::string("every phase but the densest") : joinWords(phaseNames_);
+    s += mlsInterval_ > 0 ? ", MLS every " + std::to_string(mlsInterval_) + " steps for the others"
+                          : ", none for the others";
+    return s;
+}
+
+} // namespace sph

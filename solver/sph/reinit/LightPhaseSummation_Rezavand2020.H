@@ -1,0 +1,127 @@
+/*---------------------------------------------------------------------------*\
+  twoPhaseSph: LightPhaseSummation_Rezavand2020
+
+  The light phase's density by summation, every step, as Rezavand, Zhang &
+  Hu (2020) and SPHinXsys's multi-phase dynamics do for the air:
+
+      rho_a = rho0_a sigma_a / sigma_0,   sigma_a = sum_b W_ab
+
+  over every neighbour b of a (both phases and the walls, a itself
+  included), with sigma_0 the same sum on the square lattice of spacing dx
+  the particles are seeded on. The air's density follows the particles'
+  arrangement instead of integrating the continuity equation, so an air
+  particle cannot drift to a density its neighbours do not support (with
+  continuity, air squeezed between water and a wall was measured at 22 x
+  rho0 before the run diverged: the dam break at dx 0.04, c_air 140 m/s).
+  Measured on the still two-layer column (tests/regression/twoLayerColumn*,
+  dx 0.05, Riemann interface, c_air = c_water = 140 m/s, XSPH 0.5): with
+  continuity the air circulates at 0.18 m/s after 1.5 s and 0.35 after 2 s;
+  with this summation the air's largest speed is 0.028, 0.0045, 0.0061 and
+  0.0076 m/s at 0.5, 1, 1.5, 2 s (criterion 0.049) and the interface rows
+  stay within dx/5.
+  The other phases (the water) keep continuity and, every `mlsInterval`
+  steps, the paper's MLS re-initialisation (MlsReinit_ColagrossiLandrini2003.H).
+
+      densityReinitialisation
+      {
+          type        lightPhaseSummation;
+          phases      (air);   // default: every phase but the densest
+          mlsInterval 20;      // MLS for the other phases; 0: none
+      }
+
+  Resolved ambiguities: the count is a number density (sum W_ab, i.e.
+  sum W_ab V0_b with one rest volume dx^2 for every particle, as Rezavand et
+  al.'s V0): it does not see the water's slight compression, which is
+  below 0.2 % in our cases. The sum is not clamped: an air region must be
+  bounded by water or walls (a closed tank, every two-phase tutorial here);
+  an air surface open to nothing would read a low density there.
+
+  Reference: M. Rezavand, C. Zhang, X. Hu (2020), A weakly compressible SPH
+  method for violent multi-phase flows with high density ratio, J. Comput.
+  Phys. 402, 109092, section 3 (density of the light phase).
+\*---------------------------------------------------------------------------*/
+#pragma once
+
+#include "DensityReinitialisation.H"
+#include "SolverData.H"
+
+#include <cmath>
+#include <vector>
+
+namespace sph
+{
+
+//- sum_ij W(dx sqrt(i^2 + j^2)) over the square lattice of spacing dx
+template<class Kernel>
+double latticeKernelSum(const Kernel& K, double dx)
+{
+    const double sup = Kernel::supportFactor * K.h;
+    const int n = static_cast<int>(std::ceil(sup / dx)) + 1;
+    double s = 0.0;
+    for (int i = -n; i <= n; ++i)
+        for (int j = -n; j <= n; ++j)
+        {
+            const double r = dx * std::sqrt(double(i * i + j * j));
+            if (r < sup) s += K.W(r);
+        }
+    return s;
+}
+
+//- rho_a = rho0 sum_b W_ab / sigma0 for the fluid particles whose phase is
+//  flagged in onPhase (particles sorted by cell)
+template<class Kernel>
+void sumLightPhaseDensity(SolverData& d, const Kernel& K, double sigma0,
+                          const std::vector<std::uint8_t>& onPhase)
+{
+    auto& P = d.p;
+    const std::size_t n = P.size();
+    const double sup = Kernel::supportFactor * K.h, sup2 = sup * sup;
+    const double* x = P.x.data(); const double* y = P.y.data();
+    const std::uint8_t* kind = P.kind.data();
+    const std::int32_t* phase = P.phase.data();
+    double* rho = P.rho.data();
+    const auto& phases = d.phases.phases();
+
+    #pragma omp parallel for schedule(static)
+    for (std::size_t a = 0; a < n; ++a)
+    {
+        if (!isFluidKind(kind[a]) || !onPhase[static_cast<std::size_t>(phase[a])]) continue;
+        const double xa = x[a], ya = y[a];
+        double s = 0.0;
+        d.cells.forEachNeighbourRange(xa, ya, [&](std::size_t b0, std::size_t b1) {
+            for (std::size_t b = b0; b < b1; ++b)
+            {
+                const double rx = xa - x[b], ry = ya - y[b];
+                const double r2 = rx * rx + ry * ry;
+                if (r2 < sup2) s += K.W(std::sqrt(r2));
+            }
+        });
+        rho[a] = phases[static_cast<std::size_t>(phase[a])].rho0 * s / sigma0;
+    }
+}
+
+class LightPhaseSummation_Rezavand2020 : public DensityReinitialisation
+{
+    std::vector<std::string> phaseNames_;   //!< empty: every phase but the densest
+    int mlsInterval_ = 20;                  //!< [steps] MLS for the other phases; 0: none
+    Dictionary coeffs_;                     //!< for the errors of the first apply()
+    std::vector<std::uint8_t> onPhase_, mlsPhase_;
+    double sigma0_ = 0.0;
+    std::vector<double> buf_;
+
+    void resolve(const SolverData& d);
+
+public:
+    static constexpr const char* typeName = "lightPhaseSummation";
+    static std::vector<std::string> coefficientKeys() { return {"phases", "mlsInterval"}; }
+    explicit LightPhaseSummation_Rezavand2020(const Dictionary& coeffs);
+
+    std::string name() const override { return typeName; }
+    bool due(std::int64_t) const override { return true; }
+    void apply(SolverData& d) override;
+    std::string describe() const override;
+    //- Per phase index: 1 where the density is summed (after the first apply)
+    const std::vector<std::uint8_t>& summedPhases() const { return onPhase_; }
+};
+
+} // namespace sph

@@ -1,0 +1,118 @@
+// The light phase's density by summation (LightPhaseSummation_Rezavand2020.H):
+// rho0 on the seeding lattice wherever the support is full (across the
+// interface and against walls), the density of a uniformly compressed lattice,
+// the dense phase left to continuity and MLS, and its errors.
+#include "CellSort.H"
+#include "Kernels.H"
+#include "LightPhaseSummation_Rezavand2020.H"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace sph;
+
+namespace
+{
+
+//- Water (j < ny/2) under air on a square lattice of spacing s (air at
+//  density airRho, water at 1001), inside `layers` rows of wall particles
+SolverData lattice(double dx, double s, int nx, int ny, int layers = 3, double airRho = 1.3)
+{
+    SolverData d;
+    d.schemes.dx = dx;
+    d.schemes.hByDx = 1.3;
+    d.schemes.h = 1.3 * dx;
+    d.phases = PhaseProperties::fromDictionary(Dictionary::parse(
+        "phases (water air); backgroundPressure 1000; water { rho0 1000; gamma 7; B 2.8e6; }"
+        "air { rho0 1.2; gamma 1.4; B 84000; }", "phaseProperties"));
+    for (int i = -layers; i < nx + layers; ++i)
+        for (int j = -layers; j < ny + layers; ++j)
+        {
+            const double x = (i + 0.5) * s, y = (j + 0.5) * s;
+            const bool wall = i < 0 || j < 0 || i >= nx || j >= ny;
+            const bool air = !wall && j >= ny / 2;
+            const double rho = air ? airRho : 1001.0;
+            d.p.push(x, y, rho * dx * dx, rho, wall ? ParticleKind::wall : ParticleKind::fluid, air ? 1 : 0);
+        }
+    const double pad = (layers + 1) * s;
+    d.cells.setDomain(-pad, -pad, nx * s + pad, ny * s + pad, 2 * d.schemes.h);
+    sortParticlesByCell(d);
+    return d;
+}
+
+LightPhaseSummation_Rezavand2020 model(const std::string& coeffs)
+{
+    return LightPhaseSummation_Rezavand2020(Dictionary::parse(coeffs, "system/sphSchemes"));
+}
+
+} // namespace
+
+// On the seeding lattice the count is sigma_0 for every air particle, at the
+// interface with the water and against the walls (3 layers: full support
+// for the cubic spline, 2h = 2.6 dx): rho = rho0 to round-off, whatever
+// density the air had; the water keeps its own (no MLS at mlsInterval 0).
+TEST(LightPhaseSummation, SeedingLatticeGivesRho0EverywhereTheSupportIsFull)
+{
+    SolverData d = lattice(0.01, 0.01, 20, 20);
+    auto m = model("mlsInterval 0;");
+    m.apply(d);
+    int nAir = 0;
+    for (std::size_t i = 0; i < d.p.size(); ++i)
+    {
+        if (d.p.kind[i] != 0) continue;
+        if (d.p.phase[i] == 1) { ++nAir; EXPECT_NEAR(d.p.rho[i], 1.2, 1e-12) << d.p.x[i] << " " << d.p.y[i]; }
+        else EXPECT_EQ(d.p.rho[i], 1001.0);
+    }
+    EXPECT_EQ(nAir, 200);
+    EXPECT_EQ(m.summedPhases(), (std::vector<std::uint8_t>{0, 1}));   // default: all but the densest
+}
+
+// A lattice compressed to spacing 0.9 dx holds 1/0.81 as many particles per
+// area: the density follows within the lattice sum's discretisation error
+// (tolerance 1 %: the sum of W on a lattice of spacing 0.9 dx against
+// 1/(0.9 dx)^2: +0.3 % for the cubic spline at h = 1.3 dx, computed).
+TEST(LightPhaseSummation, CompressedLatticeGivesTheCompressedDensity)
+{
+    SolverData d = lattice(0.01, 0.009, 20, 20);
+    model("mlsInterval 0;").apply(d);
+    for (std::size_t i = 0; i < d.p.size(); ++i)
+        if (d.p.kind[i] == 0 && d.p.phase[i] == 1) EXPECT_NEAR(d.p.rho[i] / (1.2 / 0.81), 1.0, 0.01);
+}
+
+// The dense phase is MLS-re-initialised every mlsInterval steps (MLS of a
+// uniform field returns it: 1001), and never summed: with an MLS step due
+// the air is still summed (1.2, not the 1.3 MLS keeps).
+TEST(LightPhaseSummation, DensePhaseGetsMlsOnlyWhenDue)
+{
+    SolverData d = lattice(0.01, 0.01, 20, 20);
+    for (std::size_t i = 0; i < d.p.size(); ++i)
+        if (d.p.kind[i] == 0 && d.p.phase[i] == 0) d.p.rho[i] = 1000.0 + d.p.x[i];   // linear: MLS keeps it
+    auto m = model("mlsInterval 20;");
+    EXPECT_TRUE(m.due(7));
+    d.info.step = 40;
+    m.apply(d);
+    for (std::size_t i = 0; i < d.p.size(); ++i)
+        if (d.p.kind[i] == 0)
+            EXPECT_NEAR(d.p.rho[i], d.p.phase[i] == 1 ? 1.2 : 1000.0 + d.p.x[i], 1e-9 * d.p.rho[i]);
+}
+
+TEST(LightPhaseSummation, UnknownPhaseNamesTheFileKeyAndTheClosestPhase)
+{
+    SolverData d = lattice(0.01, 0.01, 6, 6);
+    auto m = model("phases (airr);");
+    try
+    {
+        m.apply(d);
+        FAIL() << "no error";
+    }
+    catch (const FatalError& e)
+    {
+        const std::string w = e.what();
+        EXPECT_NE(w.find("system/sphSchemes"), std::string::npos) << w;
+        EXPECT_NE(w.find("phases"), std::string::npos) << w;
+        EXPECT_NE(w.find("did you mean 'air'"), std::string::npos) << w;
+    }
+    EXPECT_THROW(model("phases ();"), FatalError);
+    EXPECT_THROW(model("mlsInterval -1;"), FatalError);
+}
