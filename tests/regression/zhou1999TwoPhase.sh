@@ -24,61 +24,20 @@
 #   times, none with a particle outside; the two-phase run 563,136 steps in 1490 s (1.66e6
 #   particle-steps/s, 161,455 wall-guard corrections), single phase 20,515 steps in 9 s; gauge
 #   RMS vs Zhou et al. H1 0.059 / H2 0.062 H (two-phase), 0.155 / 0.109 H (single phase).
-# Reported: the gauge errors vs Zhou et al. and the wall-guard corrections.
+# - the two-phase gauges against Zhou et al. (RMS over the paper's windows, validation.dat) within
+#   the same 2 dx / H (measured 0.059 / 0.062 H), and at most 600,000 steps (measured 563,136:
+#   the interface-stiffness step; more means the step law changed).
+# Reported: the largest air speed and the wall-guard corrections.
 # The longest test (one thread: about 25 minutes, most of it the two-phase run's 560,000
 # steps at the interface-stiffness time step):
 # ctest-timeout: 3600
 set -euo pipefail
 . "$2/tests/lib/regressionFunctions"
+. "$2/tests/lib/zhou1999TwoPhase"
 work=$(mktemp -d); trap 'rm -rf "$work"' EXIT
 
 runTutorial damBreak/zhou1999TwoPhase "$work" ""
 case="$TUTORIAL"
 grep -h "Wall penetration guard\|Run summary" "$case/log.twoPhaseSph" "$case/singlePhase/log.twoPhaseSph" || true
 
-"$PY" - "$case" "$SRC" <<'PYEOF'
-import os, sys
-import numpy as np
-import h5py
-case, src = sys.argv[1], sys.argv[2]
-sys.path.insert(0, os.path.join(src, "tutorials", "resources", "python"))
-import sphtools
-W, Ht, H, dx = 3.22, 1.8, 0.6, 0.04
-ok = True
-times = sphtools.saved_times(case)
-print(f"two-phase run: {len(times)} written times, last {times[-1][1]} s")
-if abs(times[-1][0] - 1.978) > 1e-6:
-    print("  FAIL: the two-phase run did not reach t* = 8 (t = 1.978 s)"); ok = False
-bad = 0
-for t, d in times:
-    q = h5py.File(os.path.join(case, d, "particles.h5"), "r")["particles"]
-    fl = q["kind"][:] == 0
-    x, y = q["x"][:][fl], q["y"][:][fl]
-    finite = np.isfinite(x) & np.isfinite(y) & np.isfinite(q["u"][:][fl]) & np.isfinite(q["v"][:][fl]) \
-        & np.isfinite(q["p"][:][fl]) & np.isfinite(q["rho"][:][fl])
-    inside = (x > 0) & (x < W) & (y > 0) & (y < Ht)
-    n = int(np.sum(~(finite & inside)))
-    if n:
-        ph = q["phase"][:][fl][~(finite & inside)]
-        print(f"  FAIL: t = {d} s: {n} fluid particles not finite or outside the tank (phases {sorted(set(ph))})")
-        bad += n
-if bad:
-    ok = False
-else:
-    print(f"every fluid particle finite and inside the tank at all {len(times)} written times")
-lines = [l.split() for l in open(os.path.join(case, "postProcessing", "validation.dat")) if l.strip()]
-keys = lines[0][1:]
-rows = [dict(zip(keys, l)) for l in lines[1:]]
-two = [r for r in rows if r["case"].endswith("twoPhase")][0]
-for r in rows:
-    print(f"{r['case']}: t* max {r['tStarMax']}, gauge RMS vs Zhou H1 {r['h1RmsError']} H, H2 {r['h2RmsError']} H, "
-          f"{r['steps']} steps, {r['wallTime']} s")
-tol = 2 * dx / H
-for k in ("h1SingleTwoRms", "h2SingleTwoRms"):
-    v = float(two[k])
-    print(f"single vs two-phase before t* 5.5: {k} = {v:.3f} H (tolerance {tol:.3f} H)")
-    if not v <= tol:
-        print(f"  FAIL: {k}"); ok = False
-print("PASS" if ok else "FAIL")
-sys.exit(0 if ok else 1)
-PYEOF
+checkZhou1999TwoPhase "$case" 600000 0.133

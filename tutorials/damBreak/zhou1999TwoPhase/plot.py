@@ -10,8 +10,18 @@ postProcessing/validation.dat, one line per run (twoPhase, singlePhase):
 and on the twoPhase line
   h1SingleTwoRms, h2SingleTwoRms   RMS difference of the two runs' gauges over t* < 5.5 (before
                            the cavity closes; the paper: "almost no difference")
-Plots: zhou1999TwoPhaseGauges.png, zhou1999TwoPhaseSnapshots.png (the paper's instants
-t* = 5.5, 6.12, 6.5, 7.5, nearest written times; water and air).
+  cavityClosureTStar       the closure of the air cavity (cavity function object): the first
+                           sample with a closed cavity after which one is found in at least 90 %
+                           of the samples over the next 0.25 in t* (so an air pocket caught for a
+                           moment in the splash is not the closure); the paper: 6.12 (Fig. 9,
+                           "after the air cavity is enclosed at tau > 6.12"); nan if none
+  cavityX, cavityY         the largest cavity's centroid at the closure [m]
+  cavityVolume             its volume then [m^2 per metre]
+  cavityPressure           its mean pressure over the samples after the closure / rho g H
+  cavityPersistence        the fraction of the samples after the closure with a closed cavity
+Plots: zhou1999TwoPhaseGauges.png (gauges, wall pressure, the cavity's volume and pressure),
+zhou1999TwoPhaseSnapshots.png (the paper's instants t* = 5.5, 6.12, 6.5, 7.5, nearest written
+times; water and air; the cavity's centroid at the closure).
 """
 import os
 import sys
@@ -67,8 +77,34 @@ if "singlePhase" in runs:
     for key in ("h1", "h2"):
         diff[key] = float(np.sqrt(np.mean((np.interp(grid, two["ts"], two[key]) - np.interp(grid, one["ts"], one[key])) ** 2)))
 
+CAVITY_KEYS = ("cavityClosureTStar", "cavityX", "cavityY", "cavityVolume", "cavityPressure", "cavityPersistence")
+
+
+def cavity_closure(case, window=0.25, fraction=0.9):
+    """The cavity function object's record and the closure (see the module's docstring)."""
+    out = {k: float("nan") for k in CAVITY_KEYS}
+    if not os.path.isdir(os.path.join(case, "postProcessing", "cavity")):
+        return None, out
+    names, c = sphtools.postprocessing(case, "cavity", "cavity.dat")
+    cav = {"ts": c[:, 0] / TS, "n": c[:, 1], "volume": c[:, 2], "v1": c[:, names.index("volume_1")],
+           "p1": c[:, names.index("p_1")], "x1": c[:, names.index("x_1")], "y1": c[:, names.index("y_1")]}
+    closed = cav["n"] > 0
+    for i in np.nonzero(closed)[0]:
+        sel = (cav["ts"] >= cav["ts"][i]) & (cav["ts"] <= cav["ts"][i] + window)
+        if cav["ts"][-1] - cav["ts"][i] >= window and closed[sel].mean() >= fraction:
+            after = cav["ts"] >= cav["ts"][i]
+            out.update(cavityClosureTStar=float(cav["ts"][i]), cavityX=float(cav["x1"][i]),
+                       cavityY=float(cav["y1"][i]), cavityVolume=float(cav["v1"][i]),
+                       cavityPressure=float(np.nanmean(cav["p1"][after & closed])) / (RHO * G * H),
+                       cavityPersistence=float(closed[after].mean()))
+            break
+    return cav, out
+
+
+cav, closure = cavity_closure(".")
+
 plt = sphtools.matplotlib_pyplot()
-fig, ax = plt.subplots(3, 1, figsize=(9, 10), sharex=True)
+fig, ax = plt.subplots(4, 1, figsize=(9, 13), sharex=True)
 style = {"twoPhase": ("r-", "two phases"), "singlePhase": ("b-", "single phase")}
 for name, r in runs.items():
     st, label = style[name]
@@ -87,7 +123,18 @@ if diff:
     ax[1].set_title(f"gauge 2 (x = 2.228 m); single vs two phases, t* < 5.5: RMS {diff['h2']:.3f} H")
 ax[2].set_title("right wall, sensor 0.115-0.205 m (face average)")
 ax[2].set_ylim(-1.0, 2.5)
-ax[2].set_xlabel(r"$t\sqrt{g/H}$")
+ax[3].set_xlabel(r"$t\sqrt{g/H}$")
+ax[3].axvline(6.12, color="0.5", lw=1, ls="--", label="the paper's closure, t* = 6.12")
+if cav is not None and cav["n"].any():
+    ax[3].plot(cav["ts"], cav["volume"] * 1e4, "k-", lw=1, label="closed cavities: total volume [cm^2]")
+    a3 = ax[3].twinx()
+    a3.plot(cav["ts"], cav["p1"] / (RHO * G * H), "r-", lw=0.8)
+    a3.set_ylabel(r"largest cavity: mean $p / \rho g H$", color="r")
+    ax[3].set_title(f"closed air cavity: closes at t* = {closure['cavityClosureTStar']:.2f} "
+                    f"at ({closure['cavityX']:.2f}, {closure['cavityY']:.2f}) m (the paper: t* = 6.12)")
+else:
+    ax[3].set_title("closed air cavity: none (single phase, or not closed)")
+ax[3].set_ylabel("volume [cm^2]")
 for a in ax:
     a.grid(alpha=0.3)
     a.legend(fontsize=8)
@@ -105,6 +152,9 @@ for a, tstar in zip(ax.flat, (5.5, 6.12, 6.5, 7.5)):
     water, air = (kind == 0) & (phase == 0), (kind == 0) & (phase == 1)
     a.scatter(x[air], y[air], s=0.5, c="0.8")
     a.scatter(x[water], y[water], s=1, c="tab:blue")
+    if np.isfinite(closure["cavityX"]) and tv / TS >= closure["cavityClosureTStar"]:
+        a.plot([closure["cavityX"]], [closure["cavityY"]], "rx", ms=8, label="cavity at its closure")
+        a.legend(fontsize=7, loc="upper left")
     a.set_title(f"t sqrt(g/H) = {tv / TS:.2f} (paper: {tstar})")
     a.set_aspect("equal")
     a.set_xlim(0, 3.22)
@@ -124,6 +174,7 @@ for name, r in runs.items():
            "pMeanRatio": p_mean_ratio(r), "tStarMax": float(r["ts"].max()),
            "h1SingleTwoRms": diff.get("h1", float("nan")) if name == "twoPhase" else float("nan"),
            "h2SingleTwoRms": diff.get("h2", float("nan")) if name == "twoPhase" else float("nan")}
+    row.update({k: (closure[k] if name == "twoPhase" else float("nan")) for k in CAVITY_KEYS})
     rows.append(row)
 sphtools.write_validation_rows(".", rows)
 print("wrote zhou1999TwoPhaseGauges.png, zhou1999TwoPhaseSnapshots.png and postProcessing/validation.dat")
