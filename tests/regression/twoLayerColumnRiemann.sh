@@ -12,9 +12,17 @@
 # formula with the measured top pressure and within 15 % with p_top = chi), and at most 20,000
 # steps (the paper's interface terms need 454,032; a step on the interface speed would fail).
 #
-# Without XSPH: with XSPH epsilon 0.5 the soft air develops a circulation after 1 s (0.18 m/s
-# at 1.5 s, 0.35 at 2 s; the same at maxCo 0.1, with density diffusion, or with alpha 0.3: 0.053
-# at 2 s), without it the air stays below 0.05 m/s.
+# Run 1, the air's density by continuity, without XSPH: with XSPH epsilon 0.5 the soft air
+# develops a circulation after 1 s (0.18 m/s at 1.5 s, 0.35 at 2 s; the same at maxCo 0.1, with
+# density diffusion, or with alpha 0.3: 0.053 at 2 s), without it the air stays below 0.05 m/s.
+# Run 2, the air's density by summation (densityReinitialisation lightPhaseSummation, MLS every
+# 20 steps for the water) with the paper's XSPH 0.5: the same assertions. Measured (2026-12-17,
+# one thread): air 0.028 / 0.0045 / 0.0061 / 0.0076 m/s, the bottom air row 1 cm (dx/5) closer
+# to the water (the count includes the water below), bottom pressure -1.62 %.
+# Not asserted, measured: with the tutorial -riemann's physical air (c0 343 m/s, B 84,000 Pa)
+# and summation the still air reaches 0.18 m/s (lattice noise: the summed density varies by
+# 0.3 %, which is c^2 x 0.003 = 350 Pa at 343 m/s, 60 Pa at 140 m/s) and the bottom pressure is
+# -2.0 %.
 # Measured (2026-12-17): 14,378 steps, 13.7 s on one thread; air 0.026 / 0.041 / 0.0045 / 0.012 m/s
 # at 0.5 / 1 / 1.5 / 2 s, interface rows within 1.3 mm, bottom pressure -1.75 % (formula with
 # the top pressure), -1.5 % with p_top = chi (the soft air settles only 15 Pa above chi).
@@ -22,4 +30,7 @@ set -euo pipefail
 . "$2/tests/lib/regressionFunctions"
 . "$2/tests/lib/twoLayerColumn"
 work=$(mktemp -d); trap 'rm -rf "$work"' EXIT
-twoLayerColumn "$work" "phaseInterface { type Rezavand2020; }" 14000 0 20000
+mkdir -p "$work/continuity" "$work/summation"
+twoLayerColumn "$work/continuity" "phaseInterface { type Rezavand2020; }" 14000 0 20000
+twoLayerColumn "$work/summation" "phaseInterface { type Rezavand2020; }
+densityReinitialisation { type lightPhaseSummation; }" 14000 0.5 20000

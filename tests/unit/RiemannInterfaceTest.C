@@ -216,3 +216,36 @@ TEST(RiemannInterface, XsphLimitedToTheListedPhases)
         EXPECT_NE(w.find("did you mean 'water'"), std::string::npos) << w;
     }
 }
+
+// The sane density range is each phase's: (rho/rho0)^gamma within [1/128, 128], [0.5, 2] x rho0
+// for the water, [0.031, 32] for an air of gamma 1.4. An air particle at 2.4 x rho0 (a soft
+// air holding a 35 kPa impact) is not a divergence; a water particle at 2.1 x rho0 is.
+TEST(RiemannInterface, SaneDensityRangeIsEachPhases)
+{
+    auto firstOf = [](const ParticleSet& P, int phase) {
+        for (std::size_t i = 0; i < P.size(); ++i)
+            if (P.kind[i] == 0 && P.phase[i] == phase && P.y[i] > 0.4 && P.y[i] < 0.5) return i;
+        return P.size();
+    };
+    {
+        SphSolver s = column("Rezavand2020", 14000);
+        auto& P = s.data().p;
+        P.rho[firstOf(P, 1)] = 2.4;
+        EXPECT_NO_THROW(s.step(1e-7));
+    }
+    SphSolver s = column("Rezavand2020", 14000);
+    auto& P = s.data().p;
+    for (std::size_t i = 0; i < P.size(); ++i)
+        if (P.kind[i] == 0 && P.phase[i] == 0) { P.rho[i] = 2100.0; break; }
+    try
+    {
+        s.step(1e-7);
+        FAIL() << "no divergence detected";
+    }
+    catch (const DivergenceError& e)
+    {
+        const std::string m = e.what();
+        EXPECT_NE(m.find("(water)"), std::string::npos) << m;
+        EXPECT_NE(m.find("[0.5, 2] x rho0"), std::string::npos) << m;
+    }
+}

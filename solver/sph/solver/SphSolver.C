@@ -57,6 +57,17 @@ SphSolver::SphSolver(ParticleSet particles, StateInfo info, SphSchemes schemes,
 
     for (const auto& ph : d_.phases.phases()) laminar_ = laminar_ || ph.nu > 0.0;
     multiPhase_ = d_.multiPhase();
+    // The sane density range of each phase: where its EOS term (rho/rho0)^gamma stays within
+    // [2^-7, 2^7], i.e. [0.5, 2] x rho0 for the water's gamma 7 (pressures from -B to 127 B:
+    // nothing a weakly compressible run reaches unless it diverged). For an air of gamma 1.4
+    // that is [0.031, 32] x rho0: a soft air (B = 14000 Pa) holds a 35 kPa impact at 2.4 x rho0,
+    // which a fixed [0.5, 2] would call divergence (measured: the dam break's corner at t* 3.1).
+    densityMin_.clear(); densityMax_.clear();
+    for (const auto& ph : d_.phases.phases())
+    {
+        densityMin_.push_back(std::pow(2.0, -7.0 / ph.gamma));
+        densityMax_.push_back(std::pow(2.0, 7.0 / ph.gamma));
+    }
     // the paper's interface terms couple a light particle to the stiff
     // phase's EOS; the Riemann interface does not
     models_.timeStep->init(d_, models_.boundary->wallsIntegrateDensity(), !models_.interface);
@@ -201,9 +212,10 @@ void SphSolver::checkDivergence(double dt) const
     {
         if (!P.isFluid(i)) continue;
         const double r = P.rho[i] / phases[P.phase[i]].rho0;
+        const std::size_t ph = static_cast<std::size_t>(P.phase[i]);
         const bool ok = std::isfinite(P.x[i]) && std::isfinite(P.y[i]) && std::isfinite(P.u[i])
                      && std::isfinite(P.v[i]) && P.x[i] >= xmin && P.x[i] <= xmax
-                     && P.y[i] >= ymin && P.y[i] <= ymax && r >= densityMin_ && r <= densityMax_;
+                     && P.y[i] >= ymin && P.y[i] <= ymax && r >= densityMin_[ph] && r <= densityMax_[ph];
         if (!ok) failed = 1;
     }
     if (!failed) return;
@@ -216,7 +228,8 @@ void SphSolver::checkDivergence(double dt) const
             const bool finite = std::isfinite(P.x[i]) && std::isfinite(P.y[i])
                              && std::isfinite(P.u[i]) && std::isfinite(P.v[i]) && std::isfinite(r);
             const bool inside = P.x[i] >= xmin && P.x[i] <= xmax && P.y[i] >= ymin && P.y[i] <= ymax;
-            const bool sane = r >= densityMin_ && r <= densityMax_;
+            const std::size_t ph = static_cast<std::size_t>(P.phase[i]);
+            const bool sane = r >= densityMin_[ph] && r <= densityMax_[ph];
             if (finite && inside && sane) continue;
             std::ostringstream os;
             os.precision(6);
@@ -227,7 +240,8 @@ void SphSolver::checkDivergence(double dt) const
             else if (!inside) os << "left the domain [" << xmin << ", " << xmax << "] x [" << ymin << ", " << ymax
                                  << "] at (" << P.x[i] << ", " << P.y[i] << ")";
             else os << "has density " << P.rho[i] << ", " << r << " x rho0, outside the sane range ["
-                    << densityMin_ << ", " << densityMax_ << "] x rho0";
+                    << densityMin_[ph] << ", " << densityMax_[ph] << "] x rho0 (where (rho/rho0)^gamma leaves "
+                    "[1/128, 128], the water's [0.5, 2])";
             os << ". Reduce maxCo/deltaT, raise artificialViscosity alpha, or check the walls. "
                   "The last written time directory is the last good state.";
             throw DivergenceError(os.str());

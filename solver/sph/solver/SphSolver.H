@@ -48,7 +48,7 @@ class SphSolver
     // motion of walls and bodies (constant/motionProperties)
     PrescribedMotion motion_;
     RigidBodies bodies_;
-    double densityMin_ = 0.5, densityMax_ = 2.0;   //!< sane range of rho/rho0
+    std::vector<double> densityMin_, densityMax_;   //!< sane range of rho/rho0 per phase (constructor)
     bool multiPhase_ = false;   //!< the fluid has particles of more than one phase
     bool laminar_ = false;   //!< a phase has nu > 0 (laminar viscosity in the pair loop)
 
