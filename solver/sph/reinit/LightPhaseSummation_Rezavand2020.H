@@ -22,6 +22,13 @@
   The other phases (the water) keep continuity and, every `mlsInterval`
   steps, the paper's MLS re-initialisation (MlsReinit_ColagrossiLandrini2003.H).
 
+  When: after each step, on the new positions (the solver re-sorts by cell
+  first), like any re-initialisation; the next step's predictor still adds
+  the half-step continuity rate to the summed density. Measured: summing
+  instead at the start of the step and dropping that prediction (drho = 0,
+  the density a pure function of the positions) diverged in the dam break
+  at dx 0.04 at t = 0.49 s (air at 256 m/s), where this order runs to t* = 8.
+
       densityReinitialisation
       {
           type        lightPhaseSummation;
