@@ -11,14 +11,18 @@ and on the twoPhase line
   h1SingleTwoRms, h2SingleTwoRms   RMS difference of the two runs' gauges over t* < 5.5 (before
                            the cavity closes; the paper: "almost no difference")
   cavityClosureTStar       the closure of the air cavity (cavity function object): the first
-                           sample with a closed cavity after which one is found in at least 90 %
-                           of the samples over the next 0.25 in t* (so an air pocket caught for a
-                           moment in the splash is not the closure); the paper: 6.12 (Fig. 9,
-                           "after the air cavity is enclosed at tau > 6.12"); nan if none
+                           sample with a closed cavity after which one is found in at least 25 %
+                           of the samples over the next 0.25 in t* (an air pocket caught for one
+                           sample in the splash is not the closure; the cavity under the plunging
+                           tongue flickers between closed and open while the tongue is one or two
+                           particles thick, which the function object does not count as closed:
+                           measured at dx 0.02, 40-48 % of the samples over t* 5.3-6.0); the
+                           paper: 6.12 (Fig. 9, "after the air cavity is enclosed at tau > 6.12");
+                           nan if none
   cavityX, cavityY         the largest cavity's centroid at the closure [m]
   cavityVolume             its volume then [m^2 per metre]
-  cavityPressure           its mean pressure over the samples after the closure / rho g H
-  cavityPersistence        the fraction of the samples after the closure with a closed cavity
+  cavityPressure           its mean pressure over the closed samples of the next 1.0 in t* / rho g H
+  cavityPersistence        the fraction of the samples over the next 1.0 in t* with a closed cavity
 Plots: zhou1999TwoPhaseGauges.png (gauges, wall pressure, the cavity's volume and pressure),
 zhou1999TwoPhaseSnapshots.png (the paper's instants t* = 5.5, 6.12, 6.5, 7.5, nearest written
 times; water and air; the cavity's centroid at the closure).
@@ -80,7 +84,7 @@ if "singlePhase" in runs:
 CAVITY_KEYS = ("cavityClosureTStar", "cavityX", "cavityY", "cavityVolume", "cavityPressure", "cavityPersistence")
 
 
-def cavity_closure(case, window=0.25, fraction=0.9):
+def cavity_closure(case, window=0.25, fraction=0.25, after_span=1.0):
     """The cavity function object's record and the closure (see the module's docstring)."""
     out = {k: float("nan") for k in CAVITY_KEYS}
     if not os.path.isdir(os.path.join(case, "postProcessing", "cavity")):
@@ -92,7 +96,7 @@ def cavity_closure(case, window=0.25, fraction=0.9):
     for i in np.nonzero(closed)[0]:
         sel = (cav["ts"] >= cav["ts"][i]) & (cav["ts"] <= cav["ts"][i] + window)
         if cav["ts"][-1] - cav["ts"][i] >= window and closed[sel].mean() >= fraction:
-            after = cav["ts"] >= cav["ts"][i]
+            after = (cav["ts"] >= cav["ts"][i]) & (cav["ts"] <= cav["ts"][i] + after_span)
             out.update(cavityClosureTStar=float(cav["ts"][i]), cavityX=float(cav["x1"][i]),
                        cavityY=float(cav["y1"][i]), cavityVolume=float(cav["v1"][i]),
                        cavityPressure=float(np.nanmean(cav["p1"][after & closed])) / (RHO * G * H),
