@@ -77,7 +77,9 @@ TEST(LightPhaseSummation, CompressedLatticeGivesTheCompressedDensity)
     SolverData d = lattice(0.01, 0.009, 20, 20);
     model("mlsInterval 0;").apply(d);
     for (std::size_t i = 0; i < d.p.size(); ++i)
-        if (d.p.kind[i] == 0 && d.p.phase[i] == 1) EXPECT_NEAR(d.p.rho[i] / (1.2 / 0.81), 1.0, 0.01);
+    {
+        if (d.p.kind[i] == 0 && d.p.phase[i] == 1) { EXPECT_NEAR(d.p.rho[i] / (1.2 / 0.81), 1.0, 0.01); }
+    }
 }
 
 // The dense phase is MLS-re-initialised every mlsInterval steps (MLS of a
@@ -93,8 +95,9 @@ TEST(LightPhaseSummation, DensePhaseGetsMlsOnlyWhenDue)
     d.info.step = 40;
     m.apply(d);
     for (std::size_t i = 0; i < d.p.size(); ++i)
-        if (d.p.kind[i] == 0)
-            EXPECT_NEAR(d.p.rho[i], d.p.phase[i] == 1 ? 1.2 : 1000.0 + d.p.x[i], 1e-9 * d.p.rho[i]);
+    {
+        if (d.p.kind[i] == 0) { EXPECT_NEAR(d.p.rho[i], d.p.phase[i] == 1 ? 1.2 : 1000.0 + d.p.x[i], 1e-9 * d.p.rho[i]); }
+    }
 }
 
 TEST(LightPhaseSummation, UnknownPhaseNamesTheFileKeyAndTheClosestPhase)

@@ -185,38 +185,6 @@ TEST(RiemannInterface, TwoLayerColumnStaysAtRestAtTheSinglePhaseStep)
     EXPECT_LT(s.timeIndex(), 5000);   // the single-phase step
 }
 
-// XSPH { phases (water); }: the air gets no correction, the water its
-// own; an unknown phase is an error naming sphSchemes' key and the closest.
-TEST(RiemannInterface, XsphLimitedToTheListedPhases)
-{
-    SphSolver s = column("Rezavand2020", 14000, {0, 0}, "XSPH { epsilon 0.5; phases (water); }");
-    auto& P = s.data().p;
-    for (std::size_t i = 0; i < P.size(); ++i)
-        if (P.kind[i] == 0) P.u[i] = 0.1 * std::sin(37.0 * P.x[i] + 11.0 * P.y[i]);   // rough: XSPH is non-zero
-    s.preSolve();
-    s.boundaryPressure();
-    s.forces();
-    double air = 0.0, water = 0.0;
-    for (std::size_t i = 0; i < P.size(); ++i)
-    {
-        if (P.kind[i] != 0) continue;
-        (P.phase[i] == 1 ? air : water) += std::abs(s.models().xsph.u[i]);
-    }
-    EXPECT_EQ(air, 0.0);
-    EXPECT_GT(water, 0.0);
-    try
-    {
-        column("Rezavand2020", 14000, {0, 0}, "XSPH { epsilon 0.5; phases (watr); }");
-        FAIL() << "no error";
-    }
-    catch (const FatalError& e)
-    {
-        const std::string w = e.what();
-        EXPECT_NE(w.find("XSPH/phases"), std::string::npos) << w;
-        EXPECT_NE(w.find("did you mean 'water'"), std::string::npos) << w;
-    }
-}
-
 // The sane density range is each phase's: (rho/rho0)^gamma within [1/128, 128], [0.5, 2] x rho0
 // for the water, [0.031, 32] for an air of gamma 1.4. An air particle at 2.4 x rho0 (a soft
 // air holding a 35 kPa impact) is not a divergence; a water particle at 2.1 x rho0 is.

@@ -50,7 +50,8 @@ SphSolver::SphSolver(ParticleSet particles, StateInfo info, SphSchemes schemes,
     updateParticleIndex(d_);
 
     models_ = SphModels::read(d_.schemes.dict);
-    models_.xsph.init(d_.schemes.dict, d_.phases, P.size());
+    models_.xsph.u.assign(P.size(), 0.0);
+    models_.xsph.v.assign(P.size(), 0.0);
     kNext_.assign(P.size(), 1.0);
     models_.boundary->init(d_);
     models_.guard.init(d_);
@@ -60,8 +61,9 @@ SphSolver::SphSolver(ParticleSet particles, StateInfo info, SphSchemes schemes,
     // The sane density range of each phase: where its EOS term (rho/rho0)^gamma stays within
     // [2^-7, 2^7], i.e. [0.5, 2] x rho0 for the water's gamma 7 (pressures from -B to 127 B:
     // nothing a weakly compressible run reaches unless it diverged). For an air of gamma 1.4
-    // that is [0.031, 32] x rho0: a soft air (B = 14000 Pa) holds a 35 kPa impact at 2.4 x rho0,
-    // which a fixed [0.5, 2] would call divergence (measured: the dam break's corner at t* 3.1).
+    // that is [0.031, 32] x rho0: a soft air (B = 14000 Pa) holds 35 kPa at 2.4 x rho0 (computed),
+    // which a fixed [0.5, 2] would call divergence; 35-47 kPa is what the water around the air
+    // trapped in the dam break's corner reads at t* 3.1 (measured, c_air 140 m/s, dx 0.04).
     densityMin_.clear(); densityMax_.clear();
     for (const auto& ph : d_.phases.phases())
     {
