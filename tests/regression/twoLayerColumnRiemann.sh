@@ -23,6 +23,11 @@
 # and summation the still air reaches 0.18 m/s (lattice noise: the summed density varies by
 # 0.3 %, which is c^2 x 0.003 = 350 Pa at 343 m/s, 60 Pa at 140 m/s) and the bottom pressure is
 # -2.0 %.
+# Not asserted, measured (2026-12-17, run 2 written every 0.05 s): a start transient, the air
+# at 0.2-0.67 m/s up to 0.45 s (0.076 at 0.4 s), from the corners where water, air and the
+# side walls meet (the air's density 0.5 % off rho0 there), decayed by 0.5 s. With `fused yes`
+# (the count in the pair loop) it decays about 0.05 s later: 0.051 m/s at 0.5 s, identical to
+# run 2 from 1 s on.
 # Measured (2026-12-17): 14,378 steps, 13.7 s on one thread; air 0.026 / 0.041 / 0.0045 / 0.012 m/s
 # at 0.5 / 1 / 1.5 / 2 s, interface rows within 1.3 mm, bottom pressure -1.75 % (formula with
 # the top pressure), -1.5 % with p_top = chi (the soft air settles only 15 Pa above chi).

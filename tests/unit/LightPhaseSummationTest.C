@@ -5,10 +5,12 @@
 #include "CellSort.H"
 #include "Kernels.H"
 #include "LightPhaseSummation_Rezavand2020.H"
+#include "TankFixture.H"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 
 using namespace sph;
 
@@ -98,6 +100,80 @@ TEST(LightPhaseSummation, DensePhaseGetsMlsOnlyWhenDue)
     {
         if (d.p.kind[i] == 0) { EXPECT_NEAR(d.p.rho[i], d.p.phase[i] == 1 ? 1.2 : 1000.0 + d.p.x[i], 1e-9 * d.p.rho[i]); }
     }
+}
+
+// fused yes: the pair loop's count (LightPhaseCount_Rezavand2020.H) gives the
+// air of level n the density of the separate pass on the same positions, on a
+// disordered two-phase tank (every particle moved by up to 0.2 dx), to rounding
+// (1e-12 relative: the same sum in another order); the water keeps its own.
+TEST(LightPhaseSummation, FusedCountInThePairLoopIsTheSeparatePass)
+{
+    using namespace sph;
+    const double dx = 0.05;
+    const auto pp = PhaseProperties::fromDictionary(Dictionary::parse(
+        "phases (water air); backgroundPressure 1000; water { rho0 1000; gamma 7; B 2.8e6; }"
+        "air { rho0 1; gamma 1.4; B 14000; }", "phaseProperties"));
+    const SphSchemes s = sphtest::schemes(dx, "hByDx 1.3; artificialViscosity { alpha 0.1; switch off; }"
+                                              "boundary { type pressureInterpolation; }"
+                                              "phaseInterface { type Rezavand2020; }"
+                                              "densityReinitialisation { type lightPhaseSummation; fused yes; }");
+    StateInfo info;
+    info.dx = dx; info.h = 1.3 * dx; info.phaseNames = {"water", "air"}; info.groupNames = {"tank"};
+    ParticleSet p = sphtest::makeTank(0.6, 0.6, dx, 3, 1000, 2.8e6, 0.0, 0.7);
+    std::mt19937 gen(7);
+    std::uniform_real_distribution<double> jitter(-0.2 * dx, 0.2 * dx);
+    for (std::size_t i = 0; i < p.size(); ++i)
+    {
+        p.rho[i] = 1000; p.m[i] = 1000 * dx * dx;
+        if (p.kind[i] != 0) continue;
+        p.x[i] += jitter(gen); p.y[i] += jitter(gen);
+        if (p.y[i] > 0.3) { p.phase[i] = 1; p.rho[i] = 1.05; p.m[i] = dx * dx; }
+    }
+    SphSolver solver(p, info, s, pp, Vector2{0.0, -9.81});
+    solver.preSolve();   // sorts by cell
+    SolverData separate = solver.data();
+    solver.boundaryPressure();
+    solver.forces();
+    withKernel(separate.schemes.kernel, separate.schemes.h, [&](const auto& K) {
+        sumLightPhaseDensity(separate, K, latticeKernelSum(K, dx), std::vector<std::uint8_t>{0, 1});
+    });
+    const auto& P = solver.data().p;
+    int nAir = 0;
+    double lo = 1e9, hi = 0;
+    for (std::size_t i = 0; i < P.size(); ++i)
+    {
+        if (P.kind[i] != 0) continue;
+        if (P.phase[i] == 1)
+        {
+            ++nAir;
+            lo = std::min(lo, P.rho[i]); hi = std::max(hi, P.rho[i]);
+            EXPECT_NEAR(P.rho[i], separate.p.rho[i], 1e-12 * separate.p.rho[i]) << P.x[i] << " " << P.y[i];
+        }
+        else EXPECT_EQ(P.rho[i], 1000.0);
+    }
+    EXPECT_GT(nAir, 50);
+    EXPECT_GT(hi - lo, 0.01);   // the disorder shows in the count: not the trivial rho0 everywhere
+}
+
+// fused yes: the method runs after a step only when MLS is due, and that MLS
+// leaves the summed phase alone (its density is the next loop's count).
+TEST(LightPhaseSummation, FusedRunsOnlyForTheMlsAndKeepsTheAir)
+{
+    SolverData d = lattice(0.01, 0.01, 20, 20);
+    for (std::size_t i = 0; i < d.p.size(); ++i)
+        if (d.p.kind[i] == 0 && d.p.phase[i] == 0) d.p.rho[i] = 1000.0 + d.p.x[i];
+    auto m = model("fused yes; mlsInterval 20;");
+    EXPECT_FALSE(m.due(7));
+    EXPECT_TRUE(m.due(40));
+    EXPECT_FALSE(model("fused yes; mlsInterval 0;").due(40));
+    d.info.step = 40;
+    m.apply(d);
+    for (std::size_t i = 0; i < d.p.size(); ++i)
+    {
+        if (d.p.kind[i] == 0) { EXPECT_NEAR(d.p.rho[i], d.p.phase[i] == 1 ? 1.3 : 1000.0 + d.p.x[i], 1e-9 * d.p.rho[i]); }
+    }
+    EXPECT_EQ(model("fused no;").pairLoopCounts(d), nullptr);
+    EXPECT_THROW(model("fused maybe;"), FatalError);
 }
 
 TEST(LightPhaseSummation, UnknownPhaseNamesTheFileKeyAndTheClosestPhase)

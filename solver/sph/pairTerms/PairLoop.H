@@ -18,6 +18,7 @@
       ViscositySwitch                eq. (9), velocity gradient
       DensityDiffusion               delta-SPH
       Xsph                           Monaghan (1994)
+      LightPhaseCount                the air's summation density, fused
 
   A term is a struct with
       static constexpr bool onWalls;   summed for a wall particle a too

@@ -8,15 +8,18 @@
   selected list of terms is compiled as its own fused loop. Terms that are
   always present: continuity (either form), artificial viscosity, pressure
   gradient. Optional: two-phase walls, laminar viscosity, rigid-body loads,
-  viscosity switch, density diffusion, XSPH: 2^7 = 128 lists, and the
-  Riemann interface only in the 64 with two-phase walls: 192 per kernel,
-  each kernel in its own translation unit (PairRates_<kernel>.C).
+  viscosity switch, density diffusion, XSPH: 2^7 = 128 lists; the Riemann
+  interface only in the 64 with two-phase walls (192), and the light
+  phase's fused kernel count (LightPhaseCount_Rezavand2020.H) only in the
+  128 of those: 320 per kernel, each kernel in its own translation unit
+  (PairRates_<kernel>.C).
 \*---------------------------------------------------------------------------*/
 #pragma once
 
 #include "ArtificialViscosity_Monaghan1992.H"
 #include "DensityDiffusion_MolteniColagrossi2009.H"
 #include "LaminarViscosity_Morris1997.H"
+#include "LightPhaseCount_Rezavand2020.H"
 #include "RiemannInterface_Rezavand2020.H"
 #include "SolverData.H"
 #include "Xsph_Monaghan1994.H"
@@ -39,6 +42,8 @@ struct PairTermSelection
     //  used only with wallPhaseStates (several phases)
     const RiemannInterface::Coefficients* riemannInterface = nullptr;
     XsphCorrection* xsph = nullptr;                //!< null or epsilon 0: no XSPH
+    //- null: no kernel count in the loop; used only with wallPhaseStates
+    LightPhaseCounts* lightCount = nullptr;
     double* kNext = nullptr;                       //!< the switch's k^{n+1}
     std::vector<double>* bodyLoads = nullptr;      //!< RigidBodies::loadShare
 };

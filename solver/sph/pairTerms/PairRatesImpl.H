@@ -13,6 +13,7 @@
 #include "Continuity_ColagrossiLandrini2003.H"
 #include "DensityDiffusion_MolteniColagrossi2009.H"
 #include "LaminarViscosity_Morris1997.H"
+#include "LightPhaseCount_Rezavand2020.H"
 #include "PairLoop.H"
 #include "PairRates.H"
 #include "PressureGradient_ColagrossiLandrini2003.H"
@@ -97,6 +98,7 @@ void computePairRates(SolverData& d, const Kernel& K, const PairTermSelection& s
     const double h = K.h;
     const ArtificialViscosity::Coefficients& av = *s.viscosity;
     const auto makeRiemann = [&] { return RiemannInterface(d); };
+    const auto makeCount = [&] { return LightPhaseCount<Kernel>(K, *s.lightCount); };
     compose([&](const auto&... terms) { pairLoop(d, K, terms...); }, std::tuple<>{},
             Optional{s.wallPhaseStates, [&] { return WallPhaseStatesTerm(d); }},
             Either{s.wallContinuity, [&] { return ContinuityWithWalls(d); }, [&] { return Continuity(d); }},
@@ -107,7 +109,8 @@ void computePairRates(SolverData& d, const Kernel& K, const PairTermSelection& s
             Optional{s.rigidBodies, [&] { return RigidBodyLoads(d, *s.bodyLoads); }},
             Optional{av.switched(), [&] { return ViscositySwitch(h, s.kNext); }},
             Optional{s.diffusion != nullptr, [&] { return DensityDiffusion(d, h, *s.diffusion); }},
-            Optional{s.xsph && s.xsph->active(), [&] { return Xsph<Kernel>(d, K, *s.xsph); }});
+            Optional{s.xsph && s.xsph->active(), [&] { return Xsph<Kernel>(d, K, *s.xsph); }},
+            OptionalWith<WallPhaseStatesTerm, decltype(makeCount)>{s.lightCount != nullptr, makeCount});
 }
 
 } // namespace sph

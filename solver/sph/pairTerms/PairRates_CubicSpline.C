@@ -1,5 +1,5 @@
 // computePairRates for the CubicSpline kernel (one translation unit per kernel:
-// the 128 term lists of each compile in parallel)
+// the 320 term lists of each compile in parallel)
 #include "PairRatesImpl.H"
 
 namespace sph

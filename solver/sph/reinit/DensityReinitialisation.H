@@ -11,7 +11,8 @@
            summation every step, MLS for the water)
 
   Each method reads its own coefficients from that dictionary. Called by
-  the solver after a step (the stage, not a pair term).
+  the solver after a step (the stage, not a pair term); a method may also
+  have the step's pair loop sum for it (pairLoopCounts, afterPairRates).
 \*---------------------------------------------------------------------------*/
 #pragma once
 
@@ -25,6 +26,8 @@
 
 namespace sph
 {
+
+struct LightPhaseCounts;   // LightPhaseCount_Rezavand2020.H
 
 class DensityReinitialisation
 {
@@ -43,6 +46,11 @@ public:
     virtual void apply(SolverData& d) = 0;
     //- One line for the log
     virtual std::string describe() const { return name(); }
+    //- A method that sums in the step's pair loop: the counts that loop is to
+    //  fill, sized for d (null: none; the default)
+    virtual LightPhaseCounts* pairLoopCounts(const SolverData&) { return nullptr; }
+    //- After the step's pair loop has filled pairLoopCounts, before the update
+    virtual void afterPairRates(SolverData&) {}
 };
 
 //- No re-initialisation

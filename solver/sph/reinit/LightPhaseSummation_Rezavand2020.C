@@ -18,6 +18,7 @@ LightPhaseSummation_Rezavand2020::LightPhaseSummation_Rezavand2020(const Diction
         if (phaseNames_.empty()) coeffs.fatal("phases", "lists no phase (leave it out for every phase but the densest)");
     }
     mlsInterval_ = coeffs.getOrDefaultInRange<int>("mlsInterval", mlsInterval_, 0, 1000000);
+    fused_ = coeffs.getOrDefault<bool>("fused", fused_);
 }
 
 void LightPhaseSummation_Rezavand2020::resolve(const SolverData& d)
@@ -41,9 +42,29 @@ void LightPhaseSummation_Rezavand2020::resolve(const SolverData& d)
                [&](const auto& K) { sigma0_ = latticeKernelSum(K, d.schemes.dx); });
 }
 
+bool LightPhaseSummation_Rezavand2020::due(std::int64_t step) const
+{
+    if (!fused_) return true;
+    return mlsInterval_ > 0 && step % mlsInterval_ == 0;
+}
+
 void LightPhaseSummation_Rezavand2020::apply(SolverData& d)
 {
     if (onPhase_.size() != d.phases.size()) resolve(d);
+    auto& P = d.p;
+    if (fused_)
+    {
+        // MLS for the other phases only: the summed ones keep their continuity-advanced
+        // density until the next step's loop counts them
+        const std::size_t n = P.size();
+        keep_.resize(n);
+        std::copy(P.rho.begin(), P.rho.end(), keep_.begin());
+        withKernel(d.schemes.kernel, d.schemes.h, [&](const auto& K) { mlsReinitialise(d, K, buf_); });
+        #pragma omp parallel for schedule(static)
+        for (std::size_t i = 0; i < n; ++i)
+            if (P.isFluid(i) && onPhase_[static_cast<std::size_t>(P.phase[i])]) P.rho[i] = keep_[i];
+        return;
+    }
     withKernel(d.schemes.kernel, d.schemes.h, [&](const auto& K) {
         // MLS first (it fits every phase on its own); the summed phases are then overwritten
         if (mlsInterval_ > 0 && d.info.step % mlsInterval_ == 0) mlsReinitialise(d, K, buf_);
@@ -51,9 +72,33 @@ void LightPhaseSummation_Rezavand2020::apply(SolverData& d)
     });
 }
 
+LightPhaseCounts* LightPhaseSummation_Rezavand2020::pairLoopCounts(const SolverData& d)
+{
+    if (!fused_) return nullptr;
+    if (onPhase_.size() != d.phases.size()) resolve(d);
+    counts_.onPhase = onPhase_;
+    counts_.sigma.resize(d.p.size());
+    return &counts_;
+}
+
+void LightPhaseSummation_Rezavand2020::afterPairRates(SolverData& d)
+{
+    if (!fused_) return;
+    auto& P = d.p;
+    const std::size_t n = P.size();
+    const auto& phases = d.phases.phases();
+    const double* sigma = counts_.sigma.data();
+    #pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        const std::size_t ph = static_cast<std::size_t>(P.phase[i]);
+        if (P.isFluid(i) && onPhase_[ph]) P.rho[i] = phases[ph].rho0 * sigma[i] / sigma0_;
+    }
+}
+
 std::string LightPhaseSummation_Rezavand2020::describe() const
 {
-    std::string s = "summation for ";
+    std::string s = fused_ ? "summation in the pair loop for " : "summation after the step for ";
     s += phaseNames_.empty() ? std::string("every phase but the densest") : joinWords(phaseNames_);
     s += mlsInterval_ > 0 ? ", MLS every " + std::to_string(mlsInterval_) + " steps for the others"
                           : ", none for the others";

@@ -29,11 +29,27 @@
   the density a pure function of the positions) diverged in the dam break
   at dx 0.04 at t = 0.49 s (air at 256 m/s), where this order runs to t* = 8.
 
+  Fused (`fused yes`): the count is summed inside the step's pair loop
+  (LightPhaseCount_Rezavand2020.H), on the step's positions x^n, and
+  rho_a^n = rho0 sigma_a(x^n) / sigma_0 replaces the density of level n
+  before the update of eq. (11), rho^{n+1} = rho^n + dt drho^n. It needs no
+  second cell build nor neighbour pass; the price is that the pressures
+  of that loop come from the previous step's count advanced by continuity
+  (one step of continuity drift, which does not accumulate). MLS, still
+  after the step, then leaves the summed phases alone. Measured (dam break
+  at dx 0.04, -riemann, 2 threads, same sitting): 111 s against 136 s
+  wall, 1.79e6 against 1.48e6 particle-steps/s; 45,238 against 46,092
+  steps; the wedge's cavity and the dam break's gauges as close to the
+  data as with the separate pass (README). Default no: on the still column
+  the start transient decays 0.05 s later (air 0.051 m/s at 0.5 s against
+  0.028, the regression's limit 0.049).
+
       densityReinitialisation
       {
           type        lightPhaseSummation;
           phases      (air);   // default: every phase but the densest
           mlsInterval 20;      // MLS for the other phases; 0: none
+          fused       no;      // yes: count in the step's pair loop
       }
 
   Resolved ambiguities: the count is a number density (sum W_ab, i.e.
@@ -50,6 +66,7 @@
 #pragma once
 
 #include "DensityReinitialisation.H"
+#include "LightPhaseCount_Rezavand2020.H"
 #include "SolverData.H"
 
 #include <cmath>
@@ -111,22 +128,26 @@ class LightPhaseSummation_Rezavand2020 : public DensityReinitialisation
 {
     std::vector<std::string> phaseNames_;   //!< empty: every phase but the densest
     int mlsInterval_ = 20;                  //!< [steps] MLS for the other phases; 0: none
+    bool fused_ = false;                    //!< count in the step's pair loop
     Dictionary coeffs_;                     //!< for the errors of the first apply()
-    std::vector<std::uint8_t> onPhase_, mlsPhase_;
+    std::vector<std::uint8_t> onPhase_;
     double sigma0_ = 0.0;
-    std::vector<double> buf_;
+    std::vector<double> buf_, keep_;
+    LightPhaseCounts counts_;
 
     void resolve(const SolverData& d);
 
 public:
     static constexpr const char* typeName = "lightPhaseSummation";
-    static std::vector<std::string> coefficientKeys() { return {"phases", "mlsInterval"}; }
+    static std::vector<std::string> coefficientKeys() { return {"phases", "mlsInterval", "fused"}; }
     explicit LightPhaseSummation_Rezavand2020(const Dictionary& coeffs);
 
     std::string name() const override { return typeName; }
-    bool due(std::int64_t) const override { return true; }
+    bool due(std::int64_t step) const override;
     void apply(SolverData& d) override;
     std::string describe() const override;
+    LightPhaseCounts* pairLoopCounts(const SolverData& d) override;
+    void afterPairRates(SolverData& d) override;
     //- Per phase index: 1 where the density is summed (after the first apply)
     const std::vector<std::uint8_t>& summedPhases() const { return onPhase_; }
 };

@@ -177,11 +177,13 @@ void SphSolver::forces()
     terms.riemannInterface = multiPhase_ ? models_.interface.get() : nullptr;
     terms.xsph = &models_.xsph;
     terms.kNext = kNext_.data();
+    terms.lightCount = multiPhase_ ? models_.reinit->pairLoopCounts(d_) : nullptr;
     terms.bodyLoads = &bodies_.loadShare();
     // without the switch every particle has k = 1 (the constant-coefficient viscosity)
     if (!models_.viscosity->switched()) std::fill(kNext_.begin(), kNext_.end(), 1.0);
     withKernel(d_.schemes.kernel, d_.schemes.h, [&](const auto& K) { computePairRates(d_, K, terms); });
     d_.p.k.swap(kNext_);   // k^{n+1} for the next step (lagged switch)
+    if (terms.lightCount) models_.reinit->afterPairRates(d_);
 
     // what the walls give the fluid at level n (serial: the same sum at any
     // thread count, so the state's running totals restart bitwise)
