@@ -54,6 +54,20 @@ std::vector<double> densityRates(SphSolver& s, double U)
 
 double impedance(double rho0, double gamma, double B) { return rho0 * std::sqrt(gamma * B / rho0); }
 
+//- The two layers' hydrostatic densities: the air's weight over chi, the water's under it
+void setHydrostatic(SphSolver& s)
+{
+    auto& Q = s.data().p;
+    const double pTop = 1000 + 1.0 * 9.81 * (H - Hw);
+    for (std::size_t i = 0; i < Q.size(); ++i)
+    {
+        if (Q.kind[i] != 0) continue;
+        const auto& ph = s.data().phases[static_cast<std::size_t>(Q.phase[i])];
+        const double p = Q.phase[i] == 1 ? 1000 + 1.0 * 9.81 * (H - Q.y[i]) : pTop + 1000 * 9.81 * (Hw - Q.y[i]);
+        Q.rho[i] = ph.density(p);
+    }
+}
+
 } // namespace
 
 // Air at (0, U) over still water: the only non-zero u_ab of a particle away
@@ -151,18 +165,7 @@ TEST(RiemannInterface, TwoLayerColumnStaysAtRestAtTheSinglePhaseStep)
     const double cw = std::sqrt(7 * 2.8e6 / 1000.0);
     SphSolver s = column("Rezavand2020", cw * cw / 1.4, {0, -9.81}, "XSPH { epsilon 0.5; }");
     const auto& P = s.particles();
-    // start from the hydrostatic densities of the two layers
-    {
-        auto& Q = s.data().p;
-        const double pTop = 1000 + 1.0 * 9.81 * (H - Hw);
-        for (std::size_t i = 0; i < Q.size(); ++i)
-        {
-            if (Q.kind[i] != 0) continue;
-            const auto& ph = s.data().phases[static_cast<std::size_t>(Q.phase[i])];
-            const double p = Q.phase[i] == 1 ? 1000 + 1.0 * 9.81 * (H - Q.y[i]) : pTop + 1000 * 9.81 * (Hw - Q.y[i]);
-            Q.rho[i] = ph.density(p);
-        }
-    }
+    setHydrostatic(s);   // start from the hydrostatic densities of the two layers
     double topWater0 = 0, bottomAir0 = 1;
     for (std::size_t i = 0; i < P.size(); ++i)
         if (P.kind[i] == 0) (P.phase[i] == 0 ? topWater0 = std::max(topWater0, P.y[i]) : bottomAir0 = std::min(bottomAir0, P.y[i]));
@@ -216,4 +219,56 @@ TEST(RiemannInterface, SaneDensityRangeIsEachPhases)
         EXPECT_NE(m.find("(water)"), std::string::npos) << m;
         EXPECT_NE(m.find("[0.5, 2] x rho0"), std::string::npos) << m;
     }
+}
+
+// pressureInterpolation perPhase on (PressureInterpolationBoundary_Gong2016.H,
+// point 6): on the hydrostatic two-layer column the side wall's first-layer
+// particles next to the interface (within h: both phases reach their
+// sensors) carry for the air the air's pressure (chi +
+// rho_air g (H - y): within 2 Pa, the air's own weight over h is 0.6 Pa) and
+// for the water the water's hydrostatic pressure carried to their height
+// (within 0.5 % of rho_w g h_B: the water's compression, 1e-3, is not in the
+// formula), while the paper's eq. (15) over all phases gives both the same
+// mixed value, more than 50 Pa above the air's. The wall particles' own
+// pressure (P.p: written, probed) is eq. (15) over all phases either way,
+// bitwise. The corner air particle's horizontal acceleration, the push off
+// the wall the mixed pressure gives (>100 m/s^2), falls below 1 % of it.
+TEST(RiemannInterface, PerPhaseWallPressureIsEachPhasesOwn)
+{
+    auto hydrostatic = [](SphSolver& s) {
+        setHydrostatic(s);
+        s.preSolve();
+        s.boundaryPressure();
+        s.forces();
+    };
+    SphSolver mixed = column("Rezavand2020", 14000, {0, -9.81});
+    SphSolver own = column("Rezavand2020", 14000, {0, -9.81}, "", "type pressureInterpolation; perPhase on;");
+    hydrostatic(mixed);
+    hydrostatic(own);
+    const auto& M = mixed.data();
+    const auto& O = own.data();
+    ASSERT_EQ(M.p.size(), O.p.size());
+    const double h = 1.3 * dx, pTop = 1000 + 1.0 * 9.81 * (H - Hw);
+    int n = 0;
+    for (std::size_t b = 0; b < O.p.size(); ++b)
+    {
+        EXPECT_EQ(O.p.p[b], M.p.p[b]);
+        if (O.p.kind[b] == 0 || O.p.layer[b] != 0 || O.p.x[b] > 0 || std::abs(O.p.y[b] - Hw) > h) continue;
+        ++n;
+        const double air = O.wallP[wallPhaseIndex(b, 1, 2)], water = O.wallP[wallPhaseIndex(b, 0, 2)];
+        EXPECT_NEAR(air, 1000 + 1.0 * 9.81 * (H - O.p.y[b]), 2.0) << "y " << O.p.y[b];
+        const double hw = Hw - O.p.y[b];
+        EXPECT_NEAR(water, pTop + 1000 * 9.81 * hw, std::max(0.005 * 1000 * 9.81 * std::abs(hw), 1.0)) << "y " << O.p.y[b];
+        EXPECT_EQ(M.wallP[wallPhaseIndex(b, 1, 2)], M.wallP[wallPhaseIndex(b, 0, 2)]);
+        if (O.p.y[b] > Hw) { EXPECT_GT(M.wallP[wallPhaseIndex(b, 1, 2)] - air, 50.0) << "y " << O.p.y[b]; }
+    }
+    EXPECT_EQ(n, 2);
+    // the air particle in the corner of the left wall and the water's top row
+    std::size_t corner = O.p.size();
+    for (std::size_t i = 0; i < O.p.size(); ++i)
+        if (O.p.kind[i] == 0 && O.p.phase[i] == 1 && O.p.x[i] < dx && std::abs(O.p.y[i] - Hw - 0.5 * dx) < 1e-9) corner = i;
+    ASSERT_LT(corner, O.p.size());
+    std::cout << "corner air: ax " << M.p.ax[corner] << " (eq. 15 over all phases), " << O.p.ax[corner] << " (perPhase) m/s^2\n";
+    EXPECT_GT(std::abs(M.p.ax[corner]), 100.0);
+    EXPECT_LT(std::abs(O.p.ax[corner]), 0.01 * std::abs(M.p.ax[corner]));
 }

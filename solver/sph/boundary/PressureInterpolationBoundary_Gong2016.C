@@ -3,6 +3,7 @@
 #include "Error.H"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 namespace sph
@@ -13,6 +14,7 @@ PressureInterpolationBoundary_Gong2016::PressureInterpolationBoundary_Gong2016(c
     projectionDistance_ = coeffs.getOrDefaultInRange<double>("projectionDistance", projectionDistance_, 0.5, 10.0);
     sensorRadius_ = coeffs.getOrDefaultInRange<double>("sensorRadius", sensorRadius_, 0.1, 10.0);
     layerExtrapolation_ = coeffs.getOrDefault<bool>("layerExtrapolation", layerExtrapolation_);
+    perPhase_ = coeffs.getOrDefault<bool>("perPhase", perPhase_);
 }
 
 void PressureInterpolationBoundary_Gong2016::init(SolverData& d)
@@ -72,6 +74,18 @@ void PressureInterpolationBoundary_Gong2016::init(SolverData& d)
     segP_.assign(segmentIds_.size(), 0.0);
     segRho_.assign(segmentIds_.size(), 0.0);
     segCount_.assign(segmentIds_.size(), 0);
+    nPhases_ = perPhase_ ? d.phases.size() : 1;
+    if (nPhases_ > maxPhases)
+        throw FatalError("pressureInterpolation boundary: perPhase handles at most " + std::to_string(maxPhases)
+                         + " phases, constant/phaseProperties has " + std::to_string(nPhases_));
+    if (nPhases_ > 1)
+    {
+        segPk_.assign(segmentIds_.size() * nPhases_, 0.0);
+        segRhok_.assign(segmentIds_.size() * nPhases_, 0.0);
+        segCountk_.assign(segmentIds_.size() * nPhases_, 0);
+        segFx_.assign(segmentIds_.size(), 0.0);
+        segFy_.assign(segmentIds_.size(), 0.0);
+    }
 }
 
 void PressureInterpolationBoundary_Gong2016::updateWalls(SolverData& d)
@@ -89,8 +103,10 @@ void PressureInterpolationBoundary_Gong2016::projectOntoSegments(const SolverDat
     const double* x = P.x.data(); const double* y = P.y.data();
     const double* rho = d.rhon.data(); const double* p = P.p.data();
     const std::uint8_t* kind = P.kind.data();
+    const std::int32_t* phase = P.phase.data();
     const auto& idx = d.indexOfId;
     const std::size_t nSeg = segmentIds_.size();
+    const std::size_t np = nPhases_;
 
     // 1-2: projected pressures per segment (gather per segment)
     #pragma omp parallel for schedule(static)
@@ -104,6 +120,8 @@ void PressureInterpolationBoundary_Gong2016::projectOntoSegments(const SolverDat
         const double cx = fx + 0.5 * dist * nx, cy = fy + 0.5 * dist * ny;
         double sp = 0, sr = 0;
         std::uint32_t cnt = 0;
+        std::array<double, maxPhases> spk{}, srk{};
+        std::array<std::uint32_t, maxPhases> cntk{};
         d.cells.forEachRangeInBox(cx, cy, reach, [&](std::size_t b0, std::size_t b1) {
             for (std::size_t a = b0; a < b1; ++a)
             {
@@ -114,14 +132,29 @@ void PressureInterpolationBoundary_Gong2016::projectOntoSegments(const SolverDat
                 const double dt = rx * tx + ry * ty;
                 if (std::abs(dt) > half) continue;
                 // projection point fx + dt t; r_proj - r_a = -dn n
-                sp += p[a] + rho[a] * (-dn) * (gx * nx + gy * ny);
+                const double pa = p[a] + rho[a] * (-dn) * (gx * nx + gy * ny);
+                sp += pa;
                 sr += rho[a];
                 ++cnt;
+                if (np > 1)
+                {
+                    const std::size_t k = static_cast<std::size_t>(phase[a]);
+                    spk[k] += pa;
+                    srk[k] += rho[a];
+                    ++cntk[k];
+                }
             }
         });
         segCount_[s] = cnt;
         segP_[s] = cnt ? sp / cnt : 0.0;
         segRho_[s] = cnt ? sr / cnt : 0.0;
+        if (np > 1) { segFx_[s] = fx; segFy_[s] = fy; }
+        for (std::size_t k = 0; np > 1 && k < np; ++k)
+        {
+            segCountk_[s * np + k] = cntk[k];
+            segPk_[s * np + k] = cntk[k] ? spk[k] / cntk[k] : 0.0;
+            segRhok_[s * np + k] = cntk[k] ? srk[k] / cntk[k] : 0.0;
+        }
     }
 }
 
@@ -134,6 +167,8 @@ void PressureInterpolationBoundary_Gong2016::interpolateWallPressures(SolverData
     const auto& phases = d.phases.phases();
     const bool extrap = layerExtrapolation_;
     const std::size_t nw = wallIds_.size();
+    const std::size_t np = nPhases_;
+    if (np > 1) d.wallPhasePressure.resize(P.size() * np);
     #pragma omp parallel for schedule(static)
     for (std::size_t w = 0; w < nw; ++w)
     {
@@ -161,6 +196,26 @@ void PressureInterpolationBoundary_Gong2016::interpolateWallPressures(SolverData
             }
         }
         P.p[b] = pb;
+        // perPhase (point 6): each phase's own eq. (15) over the segments its particles
+        // reach, each segment's pressure carried hydrostatically from its centre to B; a
+        // phase that reaches none of them sees pb
+        const double gx = d.g[0] - P.ax[b], gy = d.g[1] - P.ay[b];
+        for (std::size_t k = 0; np > 1 && k < np; ++k)
+        {
+            double spk = 0, nsk = 0;
+            for (std::uint32_t q = sensorStart_[id]; q < sensorStart_[id + 1]; ++q)
+            {
+                const std::uint32_t s = sensorSegments_[q];
+                const std::size_t sk = s * np + k;
+                if (!segCountk_[sk]) continue;
+                const double ex = (extrap ? x[b] : P.wx[b]) - segFx_[s];
+                const double ey = (extrap ? y[b] : P.wy[b]) - segFy_[s];
+                const double wk = segCountk_[sk];   // pooled: each projected particle counts once
+                spk += wk * (segPk_[sk] + segRhok_[sk] * (gx * ex + gy * ey));
+                nsk += wk;
+            }
+            d.wallPhasePressure[wallPhaseIndex(b, k, np)] = nsk > 0 ? spk / nsk : pb;
+        }
         const double r = ns ? ph.density(pb) : ph.rho0;
         d.rhon[b] = r;
         P.rho[b] = r;

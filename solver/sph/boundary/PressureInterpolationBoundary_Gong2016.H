@@ -30,6 +30,24 @@
   5. The wall particle's density follows from P_B through the EOS of the
      wall particle's phase (a two-phase case gives each phase its own).
   A wall particle with no fluid in its sensor gets P = chi and rho = rho0.
+  6. Resolved ambiguity (two phases): eq. (15) averages "the nearby fluid
+     particles", whatever their phase, so where water and air meet at a wall
+     the air sees the water's pressure: in the still two-layer column the
+     side wall next to the air's bottom rows carries the mean of two water
+     and three air segments, ~200 Pa above the air (chi + 4 Pa), which
+     pushes the air off the wall at ~3,000 m/s^2 (dp / (rho_air h)). That is
+     the paper's reading (default). With `perPhase on` each phase k gets its
+     own P_B^k: the mean over B's segments that phase k's particles reach of
+     their phase-k pressure carried hydrostatically from the segment's
+     centre to B, P_i^k + rho_i^k g_eff.(r_B - r_i) (r_B the foot point
+     without layerExtrapolation). The carry matters at a phase boundary:
+     there a sensor holds phase k's segments on one side of B only, and
+     their plain mean is the pressure ~h away (measured: the water's top
+     row then sees the side wall above it ~240 Pa too high and the air
+     creeps down into the corner). A phase whose particles reach none of
+     B's segments sees P_B. The wall particle's own P (written, and read
+     by the wall probes) and density stay eq. (15) over all phases; the
+     pair terms of a phase-k particle use P_B^k (WallPhaseStates.H).
 
   Reference: K. Gong, S. Shao, H. Liu, B. Wang, S.-K. Tan (2016), Two-phase
   SPH simulation of fluid-structure interactions, J. Fluids Struct. 65,
@@ -58,6 +76,12 @@ class PressureInterpolationBoundary_Gong2016 : public BoundaryTreatment
     double projectionDistance_ = 3.0;   //!< d / h of eq. (15) and Fig. 1: the paper's 3h
     double sensorRadius_ = 2.0;         //!< S_sensor half length / h
     bool layerExtrapolation_ = true;    //!< hydrostatic continuation to each wall layer
+    bool perPhase_ = false;             //!< each phase's own eq. (15) (point 6 of the header)
+    static constexpr std::size_t maxPhases = 8;
+    std::size_t nPhases_ = 1;           //!< > 1: perPhase with several phases
+    std::vector<double> segPk_, segRhok_;   //!< per segment and phase (perPhase)
+    std::vector<std::uint32_t> segCountk_;
+    std::vector<double> segFx_, segFy_;     //!< segment centres (perPhase)
 
     //- Steps 1-2: the mean projected pressure and density of each segment
     void projectOntoSegments(const SolverData& d);
@@ -68,10 +92,10 @@ public:
     static constexpr const char* typeName = "pressureInterpolation";
     static std::vector<std::string> coefficientKeys()
     {
-        return {"projectionDistance", "sensorRadius", "layerExtrapolation"};
+        return {"projectionDistance", "sensorRadius", "layerExtrapolation", "perPhase"};
     }
     //- Reads projectionDistance (default 3, 0.5..10), sensorRadius (2,
-    //  0.1..10), layerExtrapolation (on)
+    //  0.1..10), layerExtrapolation (on), perPhase (off)
     explicit PressureInterpolationBoundary_Gong2016(const Dictionary& coeffs);
 
     std::string name() const override { return typeName; }

@@ -13,6 +13,8 @@ void updateWallPhaseStates(SolverData& d)
     d.wallRho.resize(n * np);
     d.wallC.resize(n * np);
     d.wallM.resize(n * np);
+    d.wallP.resize(n * np);
+    const bool own = d.wallPhasePressure.size() == n * np;
     #pragma omp parallel for schedule(static)
     for (std::size_t b = 0; b < n; ++b)
     {
@@ -21,8 +23,10 @@ void updateWallPhaseStates(SolverData& d)
         for (std::size_t k = 0; k < np; ++k)
         {
             const Phase& ph = phases[k];
-            const double r = ph.density(P.p[b]);
             const std::size_t q = wallPhaseIndex(b, k, np);
+            const double pk = own ? d.wallPhasePressure[q] : P.p[b];
+            const double r = ph.density(pk);
+            d.wallP[q] = pk;
             d.wallRho[q] = r;
             d.wallC[q] = ph.soundSpeed(r);
             d.wallM[q] = volume * ph.rho0;

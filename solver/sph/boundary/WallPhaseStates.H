@@ -16,6 +16,10 @@
   not dragged by a water-density wall (the viscous term's mean density would
   be ~ 500 kg/m^3 instead of ~ 1) and sees the air's sound speed.
 
+  The wall pressure P_B is the wall particle's one pressure, or, where the
+  boundary treatment gives each phase its own (pressureInterpolation with
+  perPhase on: SolverData::wallPhasePressure), phase k's.
+
   Only cases with fluid particles of more than one phase fill these
   (SolverData::wallPhases > 1); a single-phase case - also one whose
   phaseProperties lists air without air particles - never looks them up
@@ -30,7 +34,8 @@
 namespace sph
 {
 
-//- Fill SolverData::wallRho, wallC, wallM from the wall pressures P.p
+//- Fill SolverData::wallRho, wallC, wallM, wallP from the wall pressures
+//  (P.p, or each phase's SolverData::wallPhasePressure where given)
 void updateWallPhaseStates(SolverData& d);
 
 } // namespace sph

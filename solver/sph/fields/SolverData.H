@@ -54,7 +54,7 @@ struct BodyState
 };
 
 //- Where wall particle b's state as seen by phase k is kept in
-//  SolverData::wallRho, wallC, wallM (nPhases: SolverData::wallPhases)
+//  SolverData::wallRho, wallC, wallM, wallP (nPhases: SolverData::wallPhases)
 constexpr std::size_t wallPhaseIndex(std::size_t b, std::size_t k, std::size_t nPhases)
 {
     return b * nPhases + k;
@@ -87,7 +87,11 @@ struct SolverData
     // Two-phase walls (WallPhaseStates.H): wall particle b as seen by phase k
     // at wallPhaseIndex(b, k, wallPhases); filled only when wallPhases > 1
     std::size_t wallPhases = 1;
-    std::vector<double> wallRho, wallC, wallM;
+    std::vector<double> wallRho, wallC, wallM, wallP;
+    //- Each phase's own wall pressure, at the same index, where the boundary
+    //  treatment gives one (pressureInterpolation with perPhase on); empty:
+    //  every phase sees the wall particle's one pressure P.p
+    std::vector<double> wallPhasePressure;
 
     // Rigid bodies (RigidBodies.H): bodyOfGroup[group] = body index or -1
     std::vector<BodyState> bodies;

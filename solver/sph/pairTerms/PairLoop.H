@@ -84,7 +84,7 @@ struct Pair
     double F;               //!< grad_a W_ab = F r_ab
     double uabx, uaby;      //!< u_ab = u_a - u_b
     double urdot;           //!< u_ab . r_ab
-    double mb, rb, cb;      //!< b's mass, density, sound speed as a sees them
+    double mb, rb, cb, pb;  //!< b's mass, density, sound speed, pressure as a sees them
     bool wall;              //!< b is a wall or body particle
     double pi = 0.0;        //!< Pi_ab of eq. (7) (ArtificialViscosity)
     double lam = 0.0;       //!< laminar: a_a += lam u_ab (LaminarViscosity)
@@ -203,7 +203,7 @@ void pairLoop(SolverData& d, const Kernel& K, const Terms&... terms)
                     q.F = Kt.F(q.r);
                     q.uabx = A.u - u[b]; q.uaby = A.v - v[b];
                     q.urdot = q.uabx * rx + q.uaby * ry;
-                    q.mb = m[b]; q.rb = rho[b]; q.cb = c[b];
+                    q.mb = m[b]; q.rb = rho[b]; q.cb = c[b]; q.pb = p[b];
                     q.wall = !isFluidKind(kind[b]);
                     pairLoopDetail::onPair<Wall>(tt, locals, A, q, s, Seq{});
                 }

@@ -33,15 +33,14 @@ struct PressureGradient
     static constexpr bool onWalls = false;
     struct Local {};
 
-    const double* p;
     const double* u;
     const double* v;
 
-    explicit PressureGradient(const SolverData& d) : p(d.p.p.data()), u(d.un.data()), v(d.vn.data()) {}
+    explicit PressureGradient(const SolverData& d) : u(d.un.data()), v(d.vn.data()) {}
 
     SPH_PAIR_INLINE void pair(const PairParticle& a, Pair& q, Local&, SharedSums& s) const
     {
-        q.pTerm = (a.p + p[q.b]) / (a.rho * q.rb);
+        q.pTerm = (a.p + q.pb) / (a.rho * q.rb);
         q.f = q.mb * (q.pTerm + q.pi) * q.F;
         s.ax -= q.f * q.rx;
         s.ay -= q.f * q.ry;

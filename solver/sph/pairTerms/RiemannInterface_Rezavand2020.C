@@ -18,7 +18,7 @@ std::unique_ptr<RiemannInterface::Coefficients> RiemannInterface::New(const Dict
 }
 
 RiemannInterface::RiemannInterface(SolverData& d)
-:   nPhases(d.phases.size()), phase(d.p.phase.data()), p(d.p.p.data()), drho(d.p.drho.data())
+:   nPhases(d.phases.size()), phase(d.p.phase.data()), drho(d.p.drho.data())
 {
     if (nPhases > maxPhases)
         throw FatalError("phaseInterface Rezavand2020: at most " + std::to_string(maxPhases) + " phases");

@@ -84,7 +84,6 @@ struct RiemannInterface
     std::size_t nPhases;
     std::array<double, maxPhases * maxPhases> w2m1{};   //!< 2 w_ab - 1 per (phase a, phase b)
     const std::int32_t* phase;
-    const double* p;
     double* drho;
 
     explicit RiemannInterface(SolverData& d);
@@ -96,7 +95,7 @@ struct RiemannInterface
         if (kb == a.phase) return;
         const double c = w2m1[static_cast<std::size_t>(a.phase) * nPhases + static_cast<std::size_t>(kb)];
         l.sum += c * q.mb / q.rb * q.F * q.urdot;
-        const double df = c * q.mb * (a.p - p[q.b]) / (a.rho * q.rb) * q.F;
+        const double df = c * q.mb * (a.p - q.pb) / (a.rho * q.rb) * q.F;
         s.ax -= df * q.rx;
         s.ay -= df * q.ry;
     }
