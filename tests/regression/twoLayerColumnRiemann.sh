@@ -28,6 +28,9 @@
 # side walls meet (the air's density 0.5 % off rho0 there), decayed by 0.5 s. With `fused yes`
 # (the count in the pair loop) it decays about 0.05 s later: 0.051 m/s at 0.5 s, identical to
 # run 2 from 1 s on.
+# The CFL sweep of this column (tests/benchmark/cflSweep, no XSPH, fixed dt = Co h / 140 m/s,
+# to 0.5 s; README "Accuracy"): at rest up to Co 0.3 like the water alone, the paper's terms only
+# at 0.02.
 # Measured (2026-12-17): 14,378 steps, 13.7 s on one thread; air 0.026 / 0.041 / 0.0045 / 0.012 m/s
 # at 0.5 / 1 / 1.5 / 2 s, interface rows within 1.3 mm, bottom pressure -1.75 % (formula with
 # the top pressure), -1.5 % with p_top = chi (the soft air settles only 15 Pa above chi).
