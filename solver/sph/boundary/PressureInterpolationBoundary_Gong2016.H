@@ -37,10 +37,12 @@
      and three air segments, ~200 Pa above the air (chi + 4 Pa), which
      pushes the air off the wall at ~3,000 m/s^2 (dp / (rho_air h)). That is
      the paper's reading (default). With `perPhase on` each phase k gets its
-     own P_B^k: the mean over B's segments that phase k's particles reach of
-     their phase-k pressure carried hydrostatically from the segment's
-     centre to B, P_i^k + rho_i^k g_eff.(r_B - r_i) (r_B the foot point
-     without layerExtrapolation). The carry matters at a phase boundary:
+     own P_B^k: the mean of phase k's projected pressures in B's segments,
+     each carried hydrostatically from its segment's centre to B,
+     P_i^k + rho_i^k g_eff.(r_B - r_i) (r_B the foot point without
+     layerExtrapolation), weighted by the segment's count of phase-k
+     particles (a segment that holds one air particle next to the water
+     counts as one particle, not as a segment). The carry matters at a phase boundary:
      there a sensor holds phase k's segments on one side of B only, and
      their plain mean is the pressure ~h away (measured: the water's top
      row then sees the side wall above it ~240 Pa too high and the air
