@@ -1,5 +1,7 @@
 # Test suite: labels unit (GoogleTest), cli (every executable's command line),
-# regression (real binaries on reduced cases vs reference data).
+# regression (real binaries on reduced cases vs reference data), long (full-length
+# physics checks of the paper's two-phase model, about 45 minutes; not in
+# ./Allrun -test, which passes -LE long: ./Allrun -test -label long runs them).
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
@@ -14,7 +16,7 @@ sph_target_defaults(unitTests)
 gtest_discover_tests(unitTests PROPERTIES LABELS unit ENVIRONMENT OMP_NUM_THREADS=1 DISCOVERY_TIMEOUT 60)
 
 # Shell-driven tests: bash <script> <bin dir> <source dir>; exit 0 = pass.
-foreach(label cli regression)
+foreach(label cli regression long)
   file(GLOB scripts CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${label}/*.sh)
   foreach(script ${scripts})
     get_filename_component(stem ${script} NAME_WE)

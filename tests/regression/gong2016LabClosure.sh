@@ -1,45 +1,29 @@
 #!/bin/bash
-# Regression: the laboratory wedge drop's closing air cavity, the tutorial's -coarse run
-# (tutorials/wedgeEntry/gong2016Lab, ./Allrun -coarse): the paper's iron wedge (breadth 0.1 m,
-# 30 deg, 11.48 kg/m) entering at 1.981 m/s water 0.6 m deep in the paper's closed 0.9 x 0.975 m
-# tank, two phases, dx = 0.01 (10 particles across the wedge), the paper's model (alpha 0.1 with
-# the switch, XSPH 0.5, B = 7e5, chi = 1000 Pa, MLS every 20 steps, pressureInterpolation), to
-# t = 0.27 s. The cavity the wedge opens behind it pinches off 0.1 m under the surface (deep
-# closure) and leaves a bubble on the wedge's back; the paper reports the closure at 0.235 s.
+# Regression: the laboratory wedge drop's closing air cavity, the tutorial's ./Allrun -coarse
+# with its default Riemann water-air interface (tutorials/wedgeEntry/gong2016Lab: dx =
+# 0.01, the paper's tank, to t = 0.27 s; phaseInterface Rezavand2020, physical air c0 = 343 m/s
+# (B = 84,000 Pa), the air's density by summation every step (densityReinitialisation
+# lightPhaseSummation, MLS every 20 steps for the water), otherwise the paper's wedge model:
+# alpha 0.1 with the switch, XSPH 0.5, water B = 7e5, chi = 1000 Pa, pressureInterpolation).
 #
-# Asserted:
-# - the run reaches t = 0.27 s;
-# - the cavity function object (sampled every 0.2 ms) finds the first closed cavity at
-#   0.235 +- 0.015 s. Reason: the paper's time (its experiment and its SPH agree on the closure);
-#   our dx 0.01 and 0.005 (the tutorial's default) runs agree to 0.2 ms, so the tolerance is
-#   for the paper's setting we do not know (its time origin: read as after the impact, see the
-#   tutorial's Allrun) rather than for resolution. A cavity that never closes, or closes at the
-#   release-time reading's 33 ms, fails. Measured (2026-12-14): 0.2382 s (dx 0.005: 0.2382 s);
-# - after the closure a closed cavity is found in at least 90 % of the samples (measured 95.6 %:
-#   a few samples see the bubble split below minParticles or touch the open air at the pinch);
-# - the bubble sits on the wedge's back: its centroid within B/4 of the axis, above the wedge's
-#   top and less than 0.1 m above it, below the still surface. Measured: |x| <= 0.0043 m,
-#   0.034-0.042 m above the top;
-# - it holds the water's pressure: its volume-weighted mean pressure, averaged over the samples
-#   after the closure, is 0.5-1.5 x chi + rho_w g (depth of its centroid). Reason: the bubble
-#   breathes (0.8-6.4 kPa at dx 0.01), so one sample says little, but on average it balances
-#   the water around it; open air would read chi, 0.28 x. Measured: 0.85 (dx 0.005: 0.76);
-# - its volume stays within 10 % of its first value. Reason: at B = 7e5 the air's bulk modulus
-#   is about 1e6 Pa, so the pressure swings change the volume by under 1 %; what changes the
-#   sum is particles at its edge joining or leaving the cluster (one particle is 1.6 % of the
-#   bubble at dx 0.01), so 10 % is several particles: air gained or lost. Measured: 3.6 % (62 cm^2);
-# - no fluid particle inside the wedge at the 20 written times (tolerance 0; sphtools.wedge_penetration,
-#   whose control with the faces 1 dx further out must find fluid).
-# Measured (2026-12-14): 9,891 particles, 153,603 steps, 14-17 minutes on one thread (25 beside
-# another run).
-# ctest-timeout: 2400
+# Asserted: everything the paper's model's tests/long/gong2016LabClosurePaperModel.sh asserts,
+# with its tolerances and reasons
+# (tests/lib/gong2016LabClosure: the first closed cavity at 0.235 +- 0.015 s, closed in at
+# least 90 % of the samples after it, the bubble on the wedge's back, its mean pressure 0.5-1.5
+# x chi + rho_w g depth, its volume within 10 % of its first value, no fluid inside the wedge).
+# Measured (2026-12-17, 2 threads): 24,452 steps (the paper's terms: 153,603 at the interface
+# stiffness, 2214 m/s) in 194 s; closure at 0.2418 s (the paper's terms 0.2382 s), closed in
+# 97.2 % of the samples after it, centroid 0.030-0.042 m above the wedge's top, |x| <= 3.7 mm,
+# mean pressure 1.08 x (the paper's terms 0.85), volume 62.3 cm^2 (62) within 8.4 % (3.6 %),
+# no fluid inside the wedge.
+# ctest-timeout: 1800
 set -euo pipefail
 . "$2/tests/lib/regressionFunctions"
 . "$2/tests/lib/gong2016LabClosure"
 work=$(mktemp -d); trap 'rm -rf "$work"' EXIT
 
-runTutorial wedgeEntry/gong2016Lab "$work" -coarse
+runTutorial wedgeEntry/gong2016Lab "$work" "-coarse"
 case="$TUTORIAL"
-grep -h "Wall penetration guard\|Run summary" "$case/log.twoPhaseSph" || true
+grep -h "Schemes\|Phases\|Wall penetration guard\|Run summary" "$case/log.twoPhaseSph" || true
 
 checkGong2016LabClosure "$case"

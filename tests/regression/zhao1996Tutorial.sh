@@ -2,8 +2,10 @@
 # Regression: the wedge-entry tutorial's -test run (tutorials/wedgeEntry/zhao1996,
 # ./Allrun -test), run in a copy of the tree with this build's binaries: a 30 deg wedge of
 # breadth 0.5 m whose apex touches still water at 6.15 m/s, in a 2 x 1 m open tank, dx = 0.02,
-# the paper's model (alpha 0.1 with the switch, XSPH 0.5, B = 7e5, chi = 1000 Pa, MLS every
-# 20 steps, pressureInterpolation), to t = 20 ms (the chine wets at Wagner's 16.7 ms); three
+# the tutorial's default model (since 2026-12-17: phaseInterface Rezavand2020, physical air
+# c0 = 343 m/s, the air by summation; otherwise the paper's: alpha 0.1 with the switch, XSPH
+# 0.5, water B = 7e5, chi = 1000 Pa, MLS every 20 steps for the water, pressureInterpolation;
+# before, the paper's terms with B = 7e5 for the air too), to t = 20 ms (the chine wets at Wagner's 16.7 ms); three
 # runs: free fall (241 kg/m) with an air box around the wedge (two phases), the same without
 # air (singlePhase/), and a constant 6.15 m/s without air (constantVelocity/).
 #
@@ -24,20 +26,22 @@
 #   (1/1000 of water's density) changes the force on a 30 deg wedge by about that ratio, so a
 #   physical difference would be far smaller; what differs at dx = 0.02 is numerical (the air at
 #   the jets' roots and the chines), and the loss is the signal the two runs must share.
-#   Measured: 0.098 m/s of a 1.31 m/s loss (7.5 %; 0.075 of 1.17 before the wall guard's
+#   Measured (2026-12-17, the default): 0.068 m/s of a 1.31 m/s loss (5.2 %). With the paper's
+#   terms (2026-12-14): 0.098 m/s of a 1.31 m/s loss (7.5 %; 0.075 of 1.17 before the wall guard's
 #   window was narrowed to particles that can just have crossed); with air also under the
 #   wedge's faces (geometry airUnderWedge 1, at maxCo 0.2, with the old guard: Allrun header)
 #   0.21 m/s (18 %): the test can fail;
 # - the free-fall speed lies between the free-fall von Karman (the upper) and Wagner (the lower
 #   bound) curves, d/dt[(M + m_a) V] = M g, from 4 ms to Wagner's chine wetting (16.7 ms), in
 #   both free-fall runs: Wagner's added mass is an upper bound of the early stage and von
-#   Karman's a lower one (shared/reference/README.md). Measured: the speed lies 0.27-0.63
-#   (single phase) and 0.20-0.74 (two phases) of the way from von Karman's curve to Wagner's.
+#   Karman's a lower one (shared/reference/README.md). Measured (2026-12-17): the speed lies
+#   0.43-0.63 (single phase) and 0.36-0.61 (two phases) of the way from von Karman's curve to
+#   Wagner's (the paper's terms, 2026-12-14: 0.27-0.63 and 0.20-0.74).
 #   A force of the wrong sign, a wrong mass or a missing gravity puts the wedge outside;
 # - the constant-speed force, F / (rho V^3 t) averaged from 2 ms to 0.9 x Wagner's chine
-#   wetting (13.4 ms), lies between von Karman's 9.42 and Wagner's 23.25. Measured: 15.0.
-# Measured (2026-12-14): the whole test 20-40 s on one thread (two-phase run: 6,671 particles,
-# 5,747 steps, 17-24 s).
+#   wetting (13.4 ms), lies between von Karman's 9.42 and Wagner's 23.25. Measured: 15.6.
+# Measured (2026-12-17, 2 threads): two-phase run 6,671 particles, 1,021 steps, 4.5 s (the
+# paper's terms, 2026-12-14, one thread: 5,747 steps, 17-24 s).
 set -euo pipefail
 . "$2/tests/lib/regressionFunctions"
 work=$(mktemp -d); trap 'rm -rf "$work"' EXIT

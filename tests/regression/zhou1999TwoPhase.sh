@@ -1,36 +1,27 @@
 #!/bin/bash
-# Regression: the coarse two-phase Zhou dam break, the tutorial's default run
-# (tutorials/damBreak/zhou1999TwoPhase, ./Allrun: dx = 0.04, 450 water + 3,150 air particles,
-# the paper's switched alpha 0.03, XSPH 0.5, B = 2.8e6 for both phases, chi = 1000 Pa,
-# pressureInterpolation, no MLS; and the same case without the air in singlePhase/), to
-# t sqrt(g/H) = 8 (t = 1.978 s), run in a copy of the tree with this build's binaries.
+# Regression: the coarse two-phase Zhou dam break, the tutorial's default ./Allrun, the Riemann
+# water-air interface (tutorials/damBreak/zhou1999TwoPhase: dx = 0.04, 450 water +
+# 3,150 air particles; phaseInterface Rezavand2020, the air's physical sound speed c0 = 343 m/s
+# (B = 84,000 Pa), the air's density by summation every step (densityReinitialisation
+# lightPhaseSummation, MLS every 20 steps for the water), the paper's alpha 0.03 with the switch,
+# XSPH 0.5, chi = 1000 Pa, pressureInterpolation; and the same case without the air in
+# singlePhase/), to t sqrt(g/H) = 8 (t = 1.978 s).
 #
-# Asserted:
-# - the two-phase run reaches t* = 8: its last written time is 1.978 s (the solver stops with
-#   an error naming the particle on a NaN, a particle leaving the domain box or a density out
-#   of range, so reaching the end time means none of those happened);
-# - at every written time (81, every 0.025 s) every fluid particle, water and air, has finite
-#   values and lies strictly inside the tank 0 < x < 3.22 m, 0 < y < 1.8 m: no particle escaped
-#   and no air particle is inside a wall (the wall-penetration guard keeps particles 0.25 dx
-#   from a wall surface, so any particle outside is a defect; tolerance zero);
-# - single- and two-phase gauges agree before the cavity could close (the paper: they agree
-#   until t* ~ 6.1): the RMS difference of the two runs' gauges H1 and H2 over t* < 5.5
-#   (validation.dat, h1SingleTwoRms / h2SingleTwoRms) below 2 dx / H = 0.133 H. Reason for the
-#   tolerance: a wave gauge reads the surface of a particle layer, so each run's gauge is
-#   uncertain by about one particle spacing (dx / H = 0.067 at dx = 0.04, 15 particles over
-#   the column's height); two runs agree at this resolution when they differ by less than two.
-#   Measured (2026-12-14, one thread): H1 0.094 H, H2 0.051 H; the paper's "no difference
-#   before closure" is not reproduced closer than that at dx = 0.04. Also measured: 81 written
-#   times, none with a particle outside; the two-phase run 563,136 steps in 1490 s (1.66e6
-#   particle-steps/s, 161,455 wall-guard corrections), single phase 20,515 steps in 9 s; gauge
-#   RMS vs Zhou et al. H1 0.059 / H2 0.062 H (two-phase), 0.155 / 0.109 H (single phase).
-# - the two-phase gauges against Zhou et al. (RMS over the paper's windows, validation.dat) within
-#   the same 2 dx / H (measured 0.059 / 0.062 H), and at most 600,000 steps (measured 563,136:
-#   the interface-stiffness step; more means the step law changed).
-# Reported: the largest air speed and the wall-guard corrections.
-# The longest test (one thread: about 25 minutes, most of it the two-phase run's 560,000
-# steps at the interface-stiffness time step):
-# ctest-timeout: 3600
+# Asserted (tests/lib/zhou1999TwoPhase, the checks of the paper's model's
+# tests/long/zhou1999TwoPhasePaperModel.sh):
+# - the two-phase run reaches t* = 8, and at every written time (81) every fluid particle is
+#   finite and strictly inside the tank (tolerance zero, as for the paper's terms);
+# - single- and two-phase gauges H1, H2 agree before t* 5.5 within 2 dx / H = 0.133 H, and the
+#   two-phase gauges against Zhou et al. within the same 0.133 H (the reasons in
+#   zhou1999TwoPhasePaperModel.sh: one particle spacing of gauge uncertainty per run);
+# - at most 60,000 steps: the time step on each phase's own sound speed (measured 46,092 steps,
+#   one thread, against the paper's terms' 563,136 at the interface stiffness; 60,000 is
+#   30 % above, far below what the interface-stiffness step would take).
+# Measured (2026-12-17, one thread beside another run): t* = 8 reached, 0 particles outside at
+# 81 times, gauge RMS vs Zhou H1 0.063 / H2 0.057 H, single vs two-phase 0.040 / 0.018 H,
+# 46,092 steps in 310 s, largest air speed 71 m/s (air jetting from the closing corner:
+# Bernoulli at the 35 kPa of the impact gives far more).
+# ctest-timeout: 1800
 set -euo pipefail
 . "$2/tests/lib/regressionFunctions"
 . "$2/tests/lib/zhou1999TwoPhase"
@@ -38,6 +29,6 @@ work=$(mktemp -d); trap 'rm -rf "$work"' EXIT
 
 runTutorial damBreak/zhou1999TwoPhase "$work" ""
 case="$TUTORIAL"
-grep -h "Wall penetration guard\|Run summary" "$case/log.twoPhaseSph" "$case/singlePhase/log.twoPhaseSph" || true
+grep -h "Schemes\|Phases\|Wall penetration guard\|Run summary" "$case/log.twoPhaseSph" || true
 
-checkZhou1999TwoPhase "$case" 600000 0.133
+checkZhou1999TwoPhase "$case" 60000 0.133
