@@ -31,6 +31,10 @@
 #   p_top = chi (measured +11.5 %): it catches a seeding without the air's weight or a lost
 #   background pressure (per-phase MLS: -15 %), not the O(h) settling.
 # - at most 500,000 steps (10 % above the 454,032 measured at the interface-stiffness step).
+# - against the same column without the air (waterAloneColumn, tests/lib/twoLayerColumn): the
+#   bottom pressure less the top pressure and the air's weight within 1 % of rho_w g H_w of the
+#   water-alone bottom pressure (the reasons in twoLayerColumnRiemann.sh: the wall's own reading
+#   of the water column, -1.6 % at dx 0.05, cancels). Measured (2026-12-17): +21 Pa (+0.35 %).
 # Measured (2026-12-14): 57 s with 2 threads (454,032 steps at the interface-stiffness time
 # step, StableTimeStep_Gong2016.H).
 set -euo pipefail
@@ -38,4 +42,5 @@ set -euo pipefail
 . "$2/tests/lib/twoLayerColumn"
 work=$(mktemp -d); trap 'rm -rf "$work"' EXIT
 # the paper's interface terms and shared B; its step is the interface speed's (454,032 steps)
-twoLayerColumn "$work" "" 2.8e6 0.5 500000
+waterAloneColumn "$work/water" "" 0.5
+twoLayerColumn "$work" "" 2.8e6 0.5 500000 "$work/water"

@@ -11,7 +11,16 @@
 # the interface one line across the tank, the bottom pressure within 2 % of the two-layer
 # formula with the measured top pressure and within 15 % with p_top = chi), and at most 20,000
 # steps (the paper's interface terms need 454,032; a step on the interface speed would fail).
-#
+# Also asserted, against the same column without the air (waterAloneColumn, the same schemes):
+# the two-layer bottom pressure less the top pressure and the air's weight within 1 % of
+# rho_w g H_w (59 Pa) of the water-alone bottom pressure: the issue's "bottom pressure within 1 %
+# of the two-layer formula" for what the interface controls. Reason: the formula's 2 % criterion
+# above also carries the wall's reading of the water column (the water alone reads -1.62 % of
+# rho_w g H_w at dx 0.05 and -1.41 % at dx 0.025, measured 2026-12-17), which no interface can
+# mend; what the interface must do is hand the water the air's pressure and weight, and that is
+# this difference. Measured (2026-12-17, one thread): run 1 -25 Pa (-0.43 %), run 2 -20 Pa
+# (-0.35 %); at dx 0.025 (run 2's schemes, not in the test) -26 Pa: an offset that does not
+# shrink with dx, not yet explained (26 Pa is c^2 x 0.13 % of the soft air's density).
 # Run 1, the air's density by continuity, without XSPH: with XSPH epsilon 0.5 the soft air
 # develops a circulation after 1 s (0.18 m/s at 1.5 s, 0.35 at 2 s; the same at maxCo 0.1, with
 # density diffusion, or with alpha 0.3: 0.053 at 2 s), without it the air stays below 0.05 m/s.
@@ -39,6 +48,10 @@ set -euo pipefail
 . "$2/tests/lib/twoLayerColumn"
 work=$(mktemp -d); trap 'rm -rf "$work"' EXIT
 mkdir -p "$work/continuity" "$work/summation"
-twoLayerColumn "$work/continuity" "phaseInterface { type Rezavand2020; }" 14000 0 20000
-twoLayerColumn "$work/summation" "phaseInterface { type Rezavand2020; }
-densityReinitialisation { type lightPhaseSummation; }" 14000 0.5 20000
+riemann="phaseInterface { type Rezavand2020; }"
+summation="$riemann
+densityReinitialisation { type lightPhaseSummation; }"
+waterAloneColumn "$work/continuity/water" "$riemann" 0
+twoLayerColumn "$work/continuity" "$riemann" 14000 0 20000 "$work/continuity/water"
+waterAloneColumn "$work/summation/water" "$summation" 0.5
+twoLayerColumn "$work/summation" "$summation" 14000 0.5 20000 "$work/summation/water"
