@@ -121,7 +121,9 @@ cat > "$caseDir/plotThing.py" <<'EOF'
 import sys
 import numpy
 print("python ok", sys.executable, numpy.__name__, *sys.argv[1:])
+open("plotThing.png", "w").write("a plot")
 EOF
+touch "$caseDir/pressure.png"     # the user's own plot, there before any run
 cat > "$caseDir/badScript.py" <<'EOF'
 raise SystemExit("bad script failed on purpose")
 EOF
@@ -130,6 +132,8 @@ if [ -x /usr/bin/python3 ]; then
     check "runPython returns 0" contains "$out" "rc=0"
     check "runPython writes log.plotThing using /usr/bin/python3 with numpy" \
         grep -q "python ok /usr/bin/python3 numpy x1" "$caseDir/log.plotThing"
+    check "runPython records the plot its script wrote in .generated" grep -qx "plotThing.png" "$caseDir/.generated"
+    check "runPython does not record a file it did not write" bash -c "! grep -q pressure.png '$caseDir/.generated'"
     out=$(inCase 'runPython plotThing.py x2')
     check "second runPython is skipped" contains "$out" "plotThing already run on"
     status=0
@@ -178,19 +182,26 @@ check "setDictEntry without sphDictionary says so" contains "$out" "sphDictionar
 
 #------------------------------------------------------------------------------
 # CleanFunctions
+printf 'FoamFile { object g; }\nvalue (0 -9.81);\n#includeIfPresent "g.variant"\n' > "$caseDir/constant/g"
+out=$(inCase 'setVariant g "value (0 -1);"; recordGenerated constant/geometry/runTank.geo ../outside.txt /etc/hostname; echo rc=$?')
+check "setVariant writes constant/g.variant" grep -q "value (0 -1);" "$caseDir/constant/g.variant"
+check "setVariant records it in .generated" grep -qx "constant/g.variant" "$caseDir/.generated"
+touch "$caseDir/constant/geometry/runTank.geo" "$tmp/outside.txt" "$caseDir/system/mine.variant"
 mkdir -p "$caseDir"/{0,0.5,1e-03,10,0.orig,VTK,postProcessing/probes/0,processor0,constant/polyMesh}
 touch "$caseDir/0/particles.h5" "$caseDir/0.5/particles.h5" "$caseDir/VTK/particles.vtu.series" \
-      "$caseDir/postProcessing/probes/0/p" "$caseDir/log.seedParticles" "$caseDir/pressure.png" \
+      "$caseDir/postProcessing/probes/0/p" "$caseDir/log.seedParticles" \
       "$caseDir/constant/geometry/tank.msh" "$caseDir/0.orig/keep" "$caseDir/Allrun" "$caseDir/notes.txt"
 (cd "$caseDir" && bash -c ". '$srcDir/etc/CleanFunctions'; cleanCase")
 for gone in 0 0.5 1e-03 10 VTK postProcessing processor0 log.okApp log.okApp.fine log.seedParticles \
-            log.plotThing pressure.png constant/geometry/tank.msh; do
+            log.plotThing plotThing.png constant/g.variant constant/geometry/runTank.geo .generated; do
     check "cleanCase removes $gone" test ! -e "$caseDir/$gone"
 done
 for kept in system/controlDict constant/g constant/geometry/tank.geo constant/polyMesh 0.orig/keep \
-            Allrun notes.txt plotThing.py; do
-    check "cleanCase keeps $kept" test -e "$caseDir/$kept"
+            Allrun notes.txt plotThing.py pressure.png constant/geometry/tank.msh system/mine.variant; do
+    check "cleanCase keeps $kept (not recorded: an input or the user's)" test -e "$caseDir/$kept"
 done
+check "cleanCase ignores a recorded path outside the case (..)" test -e "$tmp/outside.txt"
+check "cleanCase ignores a recorded absolute path" test -e /etc/hostname
 
 mkdir -p "$caseDir/2" && touch "$caseDir/log.x"
 (cd "$tmp" && bash -c "set -euo pipefail; . '$srcDir/etc/CleanFunctions'; cleanCase case")

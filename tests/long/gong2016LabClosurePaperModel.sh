@@ -45,3 +45,5 @@ case="$TUTORIAL"
 grep -h "Wall penetration guard\|Run summary" "$case/log.twoPhaseSph" || true
 
 checkGong2016LabClosure "$case"
+
+checkAllclean

@@ -44,3 +44,5 @@ case="$TUTORIAL"
 grep -h "Wall penetration guard\|Run summary" "$case/log.twoPhaseSph" "$case/singlePhase/log.twoPhaseSph" || true
 
 checkZhou1999TwoPhase "$case" 600000 0.133
+
+checkAllclean

@@ -27,3 +27,5 @@ case="$TUTORIAL"
 grep -h "Schemes\|Phases\|Wall penetration guard\|Run summary" "$case/log.twoPhaseSph" || true
 
 checkGong2016LabClosure "$case"
+
+checkAllclean

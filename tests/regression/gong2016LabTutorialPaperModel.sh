@@ -28,3 +28,5 @@ grep -h "Schemes\|Phases\|Wall penetration guard\|Run summary" "$case/log.twoPha
 runGong2016LabWaterOnly "$case" "$work/waterOnly"
 
 checkGong2016LabTutorial "$case" "$work/waterOnly" no
+
+checkAllclean

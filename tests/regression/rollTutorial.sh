@@ -52,3 +52,5 @@ for row in rows:
 print("PASS" if ok else "FAIL")
 sys.exit(0 if ok else 1)
 PYEOF
+
+checkAllclean

@@ -46,3 +46,5 @@ if len(rows) != 2:
 print("PASS" if ok else "FAIL")
 sys.exit(0 if ok else 1)
 PYEOF
+
+checkAllclean

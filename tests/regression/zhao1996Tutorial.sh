@@ -110,3 +110,5 @@ if not vk <= ratio <= wagner:
 print("PASS" if ok else "FAIL")
 sys.exit(0 if ok else 1)
 PYEOF
+
+checkAllclean

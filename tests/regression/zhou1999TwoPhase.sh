@@ -32,3 +32,5 @@ case="$TUTORIAL"
 grep -h "Schemes\|Phases\|Wall penetration guard\|Run summary" "$case/log.twoPhaseSph" || true
 
 checkZhou1999TwoPhase "$case" 60000 0.133
+
+checkAllclean
