@@ -68,7 +68,8 @@ std::vector<std::string> splitWords(const std::string& s)
 
 PostProcessingFile::PostProcessingFile(const fs::path& caseDir, const std::string& functionName,
                                        double startTime, const std::string& fileName,
-                                       std::vector<std::string> headerLines, std::vector<std::string> columnNames)
+                                       std::vector<std::string> headerLines, std::vector<std::string> columnNames,
+                                       const std::string& writer, bool overwrite)
 {
     if (!isWord(functionName)) throw FatalError("postProcessing: invalid function name '" + functionName + "'");
     if (!isWord(fileName)) throw FatalError("postProcessing/" + functionName + ": invalid file name '" + fileName + "'");
@@ -81,8 +82,22 @@ PostProcessingFile::PostProcessingFile(const fs::path& caseDir, const std::strin
     std::error_code ec;
     fs::create_directories(dir, ec);
     if (ec) throw FatalError(dir.string() + ": cannot create directory: " + ec.message());
+    const std::string mark = "# written by " + writer;
+    if (!writer.empty() && !overwrite && fs::exists(path_))
+    {
+        std::ifstream in(path_);
+        std::string first;
+        std::getline(in, first);
+        if (first != mark)
+            throw FatalError(path_.string() + ": exists and was not written by " + writer
+                             + " (the solver's run-time output of function object '" + functionName
+                             + "' from t = " + timeName(startTime) + "?): not overwritten. Use -stdout for the "
+                             "samples on stdout, -overwrite to replace the file, or -time to start at another "
+                             "saved time (another directory)");
+    }
     os_.open(path_, std::ios::out | std::ios::trunc);
     if (!os_) throw FatalError(path_.string() + ": cannot open for writing");
+    if (!writer.empty()) os_ << mark << '\n';
 
     for (const auto& h : headerLines)
         for (const auto& l : splitLines(h)) os_ << (l.empty() ? "#" : "# " + l) << '\n';

@@ -48,9 +48,15 @@ class PostProcessingFile
 public:
     //- Creates the directory and the file and writes the header.
     //  Column names must be non-empty words (no white space).
+    //  writer non-empty (a post-processing utility: "probeParticles"): the
+    //  file's first line says so ("# written by <writer>"), and an existing
+    //  file without that line (the solver's run-time output of the same
+    //  function object and start time) is not overwritten, unless overwrite:
+    //  FatalError naming it. writer empty (the solver): truncated as before.
     PostProcessingFile(const std::filesystem::path& caseDir, const std::string& functionName,
                        double startTime, const std::string& fileName,
-                       std::vector<std::string> headerLines, std::vector<std::string> columnNames);
+                       std::vector<std::string> headerLines, std::vector<std::string> columnNames,
+                       const std::string& writer = "", bool overwrite = false);
 
     PostProcessingFile(const PostProcessingFile&) = delete;
     PostProcessingFile& operator=(const PostProcessingFile&) = delete;

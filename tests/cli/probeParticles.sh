@@ -183,6 +183,21 @@ read -r _ ha hb <<< "$(grep -v '^#' "$c/postProcessing/gauges/0/height" | head -
 check "gauges at t=0: 0.3 within dx/4 ($ha $hb)" bash -c "$(declare -f near); near $ha 0.3 0.0025 && near $hb 0.3 0.0025"
 read -r _ xMin xMax yMin yMax <<< "$(grep -v '^#' "$c/postProcessing/front/0/extremes.dat" | head -n 1)"
 check "extremes exact: $xMin $xMax $yMin $yMax" test "$xMin $xMax $yMin $yMax" = "0.005 0.495 0.005 0.295"
+check "its files' first line marks them as probeParticles'" test "$(head -n 1 "$pFile")" = "# written by probeParticles"
+run "$app" -case "$c"
+check "a second run replaces probeParticles' own files (exit 0)" test "$status" -eq 0
+# a file of the same function object and start time that the solver wrote (its layout: no mark)
+# is the user's run-time record: kept, with an error naming it (before, it was overwritten)
+printf '# Probe 0 (0.25 0.1)\n# Time 0 1 2\n0 1 2 3\n' > "$pFile"
+cp "$pFile" "$tmp/solverP"
+run "$app" -case "$c"
+check "a postProcessing file probeParticles did not write: exit 1" test "$status" -eq 1
+check "... the error names the file" contains "$err" "$pFile: exists and was not written by probeParticles"
+check "... and offers -stdout and -overwrite" bash -c "grep -q -- -stdout <<< \"\$1\" && grep -q -- -overwrite <<< \"\$1\"" _ "$err"
+check "... the file is unchanged" cmp -s "$pFile" "$tmp/solverP"
+run "$app" -case "$c" -overwrite
+check "-overwrite replaces it (exit 0)" test "$status" -eq 0
+check "-overwrite: the file is probeParticles' now" test "$(head -n 1 "$pFile")" = "# written by probeParticles"
 
 rm -rf "$c/postProcessing"
 run "$app" -case "$c" -func wallPressure -stdout -time 0

@@ -12,9 +12,12 @@ Description
     the phases from constant/phaseProperties, gravity from constant/g.
 
     Output goes to <case>/postProcessing/<name>/<firstTime>/<field>, the
-    first selected time naming the directory (a file of the same name, e.g.
-    of the solver's run-time output from the same start time, is
-    overwritten). With -stdout the tables go to stdout instead, one block
+    first selected time naming the directory; the file's first line is
+    "# written by probeParticles". A file of the same name that probeParticles
+    did not write (the solver's run-time output of the same function object
+    from the same start time) is not overwritten: the run stops with an error
+    naming it, before writing anything, unless -overwrite is given (a file
+    probeParticles wrote is replaced). With -stdout the tables go to stdout instead, one block
     per field in the same format ("# ..." header lines, the "# Time ..."
     column line, then one row per time, a blank line after each block).
 
@@ -32,13 +35,14 @@ Description
 
 Usage
     probeParticles [-case DIR] [-time LIST | -latestTime] [-noZero]
-                   [-dict FILE] [-func NAME] [-stdout]
+                   [-dict FILE] [-func NAME] [-stdout] [-overwrite]
                    [-probe "(x y)"] [-gauge X]
 
     -dict FILE   function objects from FILE instead of system/functions
                  (a relative path is looked up in the case first, then in
                  the current directory)
     -func NAME   run only the entry NAME (also if it is 'enabled off')
+    -overwrite   replace postProcessing files the solver wrote
 
     Exit status: 0 success, 1 fatal error (no time directories, no
     function objects, unreadable state or dictionary), 2 bad command line.
@@ -117,6 +121,7 @@ int main(int argc, char** argv)
     options.push_back({"dict", "file", "Function objects from this file instead of system/functions"});
     options.push_back({"func", "name", "Run only this function object"});
     options.push_back({"stdout", "", "Write the samples to stdout instead of postProcessing/"});
+    options.push_back({"overwrite", "", "Replace postProcessing files the solver wrote"});
     options.push_back({"probe", "(x y)", "Pressure at a point, to stdout (no dictionary)"});
     options.push_back({"gauge", "x", "Free-surface elevation at x, to stdout (no dictionary)"});
 
@@ -164,6 +169,8 @@ int main(int argc, char** argv)
 
         FunctionObjectOptions opts;
         opts.toStdout = inlineProbes || args.found("stdout");
+        opts.writer = "probeParticles";
+        opts.overwrite = args.found("overwrite");
         if (args.found("func")) opts.only = args.get("func");
         const double t0 = times.front().value;
 

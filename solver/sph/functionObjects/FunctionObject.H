@@ -81,6 +81,10 @@ struct FunctionObjectOptions
     bool toStdout = false;
     //- Build only the entry of this name (probeParticles -func); "" = all
     std::string only;
+    //- A post-processing utility's name (probeParticles): its files say so and
+    //  it does not overwrite the solver's files (PostProcessingFile) unless overwrite
+    std::string writer;
+    bool overwrite = false;
 };
 
 class FunctionObjectList

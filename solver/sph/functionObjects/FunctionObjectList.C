@@ -80,7 +80,7 @@ FunctionObjectList FunctionObjectList::fromDictionary(const Dictionary& function
                                                       const SolverData& d, double startTime,
                                                       const FunctionObjectOptions& opts)
 {
-    const SampleOutput out{caseDir, startTime, opts.toStdout};
+    const SampleOutput out{caseDir, startTime, opts.toStdout, opts.writer, opts.overwrite};
     FunctionObjectList list;
     const auto keys = functions.keys();
     for (const auto& key : keys)

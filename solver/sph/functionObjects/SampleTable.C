@@ -35,7 +35,7 @@ SampleTable::SampleTable(const SampleOutput& out, const std::string& functionNam
 {
     if (!out.toStdout)
         file_ = std::make_unique<PostProcessingFile>(out.caseDir, functionName, out.startTime, fileName,
-                                                     header_, columns_);
+                                                     header_, columns_, out.writer, out.overwrite);
 }
 
 

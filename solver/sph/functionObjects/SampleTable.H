@@ -36,6 +36,8 @@ struct SampleOutput
     std::filesystem::path caseDir;
     double startTime = 0.0;
     bool toStdout = false;
+    std::string writer;       //!< a post-processing utility's name ("": the solver); PostProcessingFile
+    bool overwrite = false;   //!< with writer: replace a file it did not write
 };
 
 class SampleTable
