@@ -174,6 +174,29 @@ TEST(PrescribedMotion, TableFollowsTheSampledMotion)
     {
         EXPECT_NE(std::string(err.what()).find("bad.dat:3"), std::string::npos) << err.what();
     }
+    // a row that does not start with a number, and a row with a fifth column, name their
+    // line (before 2026-12-17 the first was skipped and the second's column ignored silently);
+    // blank lines and # comments stay allowed
+    const auto tableError = [&](const std::string& text) -> std::string {
+        std::ofstream(dir / "constant" / "bad.dat") << text;
+        try
+        {
+            PrescribedMotion::fromDictionary(
+                Dictionary::parse("motion { type table; file \"constant/bad.dat\"; }", "motionProperties"), {"tank"},
+                dir);
+        }
+        catch (const FatalError& err) { return err.what(); }
+        return "";
+    };
+    std::string msg = tableError("# t x y theta\n0 0 0 0\n\n   \nt=0.1 0 0 0\n0.2 0 0 0\n");
+    EXPECT_NE(msg.find("bad.dat:5: expected four numbers"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("'t=0.1 0 0 0'"), std::string::npos) << msg;
+    msg = tableError("0 0 0 0\n0.1 0 0 0 7\n");
+    EXPECT_NE(msg.find("bad.dat:2: more than four columns ('7'"), std::string::npos) << msg;
+    EXPECT_EQ(tableError("# header\n0 0 0 0   # start\n\n0.1 0 0 0\n"), "");
+    msg = tableError(std::string(200, 'x') + "\n");
+    EXPECT_NE(msg.find("..."), std::string::npos) << msg;
+    EXPECT_LT(msg.size(), 250u) << msg;   // the user's text is echoed truncated
 }
 
 TEST(PrescribedMotion, RolledTankKeepsTheWaterInside)

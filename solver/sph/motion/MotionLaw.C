@@ -25,6 +25,14 @@ const MotionLaw::Table& MotionLaw::table()
 namespace
 {
 
+//- A line of the user's file for a message: trimmed, at most 60 characters
+std::string truncatedForMessage(const std::string& text)
+{
+    const auto b = text.find_first_not_of(" \t\r"), e = text.find_last_not_of(" \t\r");
+    const std::string t = b == std::string::npos ? std::string() : text.substr(b, e - b + 1);
+    return t.size() <= 60 ? t : t.substr(0, 57) + "...";
+}
+
 //- A law's keys: its own, `type` and `patches`
 std::vector<std::string> lawKeys(std::vector<std::string> own)
 {
@@ -155,12 +163,17 @@ TableMotion::TableMotion(const Dictionary& d, const std::filesystem::path& caseD
         ++lineNo;
         const auto hash = line.find('#');
         if (hash != std::string::npos) line.erase(hash);
+        if (line.find_first_not_of(" \t\r") == std::string::npos) continue;   // blank or comment
         std::istringstream is(line);
         double a, b, c, e;
-        if (!(is >> a)) continue;   // blank or comment
-        if (!(is >> b >> c >> e) || !std::isfinite(a) || !std::isfinite(b) || !std::isfinite(c) || !std::isfinite(e))
-            throw FatalError(file.string() + ":" + std::to_string(lineNo)
-                             + ": expected four numbers: t x y theta [s m m rad]");
+        std::string extra;
+        const auto where = [&] { return file.string() + ":" + std::to_string(lineNo) + ": "; };
+        if (!(is >> a >> b >> c >> e) || !std::isfinite(a) || !std::isfinite(b) || !std::isfinite(c) || !std::isfinite(e))
+            throw FatalError(where() + "expected four numbers: t x y theta [s m m rad], got '"
+                             + truncatedForMessage(line) + "' (comments start with #)");
+        if (is >> extra)
+            throw FatalError(where() + "more than four columns ('" + truncatedForMessage(extra)
+                             + "' after t x y theta [s m m rad]); a comment starts with #");
         if (!tt.empty() && !(a > tt.back()))
             throw FatalError(file.string() + ":" + std::to_string(lineNo) + ": time " + std::to_string(a)
                              + " is not after the previous row's");
