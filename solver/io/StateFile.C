@@ -5,7 +5,9 @@
 #include <hdf5.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
+#include <sstream>
 #include <string>
 #include <system_error>
 #include <type_traits>
@@ -443,6 +445,47 @@ void readState(const std::filesystem::path& file, ParticleSet& p, StateInfo& inf
 
     p = std::move(q);
     info = std::move(in);
+}
+
+
+void validateState(const std::filesystem::path& file, const ParticleSet& p, const StateInfo& info)
+{
+    const std::size_t n = p.size();
+    const auto number = [](double v) { std::ostringstream os; os << v; return os.str(); };
+    if (n == 0) fail(file, "attribute 'nParticles' is 0: the state holds no particles (re-run seedParticles)");
+    if (!std::isfinite(info.time)) fail(file, "attribute 'time' is " + number(info.time) + ", not a finite number");
+    if (info.step < 0) fail(file, "attribute 'step' is " + std::to_string(info.step) + " (a step count, at least 0)");
+    if (!std::isfinite(info.dt) || info.dt < 0.0)
+        fail(file, "attribute 'dt' is " + number(info.dt) + " (the last step size: finite, at least 0)");
+    for (const char* a : {"dx", "h"})
+    {
+        const double v = std::string(a) == "dx" ? info.dx : info.h;
+        if (!std::isfinite(v) || v < 0.0)
+            fail(file, std::string("attribute '") + a + "' is " + number(v)
+                       + " (a length: finite and positive; 0 for a state that does not record it)");
+    }
+    const std::size_t nPhases = info.phaseNames.size();
+    std::vector<std::int64_t> ids(p.id.begin(), p.id.end());
+    std::sort(ids.begin(), ids.end());
+    const auto dup = std::adjacent_find(ids.begin(), ids.end());
+    if (dup != ids.end())
+        fail(file, "dataset /particles/id: id " + std::to_string(*dup) + " appears more than once (ids are unique)");
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        const std::string at = "particle " + std::to_string(i) + " (id " + std::to_string(p.id[i]) + ")";
+        if (!std::isfinite(p.x[i]) || !std::isfinite(p.y[i]))
+            fail(file, "datasets /particles/x, y: " + at + " is at (" + number(p.x[i]) + ", " + number(p.y[i])
+                       + "), not a finite position");
+        if (!std::isfinite(p.u[i]) || !std::isfinite(p.v[i]))
+            fail(file, "datasets /particles/u, v: " + at + " has the velocity (" + number(p.u[i]) + ", "
+                       + number(p.v[i]) + ")");
+        if (!(std::isfinite(p.m[i]) && p.m[i] > 0.0) || !(std::isfinite(p.rho[i]) && p.rho[i] > 0.0))
+            fail(file, "datasets /particles/m, rho: " + at + " has m " + number(p.m[i]) + ", rho " + number(p.rho[i])
+                       + " (both must be positive)");
+        if (p.phase[i] < 0 || static_cast<std::size_t>(p.phase[i]) >= std::max<std::size_t>(nPhases, 1))
+            fail(file, "dataset /particles/phase: " + at + " has phase " + std::to_string(p.phase[i])
+                       + ", but the attribute 'phaseNames' lists " + std::to_string(nPhases) + " phase(s)");
+    }
 }
 
 } // namespace sph

@@ -67,4 +67,13 @@ void writeState(const std::filesystem::path& file, const ParticleSet& p, const S
 //  (and the dataset or attribute) on any problem.
 void readState(const std::filesystem::path& file, ParticleSet& p, StateInfo& info);
 
+//- What a run or a post-processing of a state relies on, each problem a
+//  FatalError naming the file and the attribute or dataset: at least one
+//  particle; finite time, step >= 0, finite dt >= 0, dx and h finite and >= 0
+//  (0: not recorded); finite positions and velocities, positive m and rho,
+//  unique ids, phase indices within 'phaseNames'. readState itself reads any
+//  well-formed file faithfully (NaN included); the solver and probeParticles
+//  call this after it (sphToVTK does not: a broken state can still be looked at).
+void validateState(const std::filesystem::path& file, const ParticleSet& p, const StateInfo& info);
+
 } // namespace sph

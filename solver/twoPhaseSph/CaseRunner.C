@@ -1,7 +1,9 @@
 #include "CaseRunner.H"
 
 #include "ControlDict.H"
+#include "DidYouMean.H"
 #include "FunctionObject.H"
+#include "PhaseProperties.H"
 #include "Log.H"
 #include "SphSolver.H"
 #include "StateFile.H"
@@ -218,11 +220,31 @@ int runCase(const ArgList& args)
     const std::filesystem::path startDir = startDirectory(caseDir, ctrl);
     ParticleSet particles;
     StateInfo info;
-    readState(startDir / "particles.h5", particles, info);
-    Info << "Reading " << (startDir / "particles.h5").string() << ": " << particles.size()
+    const std::filesystem::path stateFile = startDir / "particles.h5";
+    readState(stateFile, particles, info);
+    validateState(stateFile, particles, info);
+    Info << "Reading " << stateFile.string() << ": " << particles.size()
          << " particles, time " << info.time << ", step " << info.step << "\n";
-
-    SphSolver solver = SphSolver::fromCase(caseDir, std::move(particles), std::move(info));
+    if (!info.phaseNames.empty())
+    {
+        // the phase indices of the state mean the phases of constant/phaseProperties
+        const std::vector<std::string> names = PhaseProperties::read(caseDir).names();
+        if (info.phaseNames != names)
+            throw FatalError(stateFile.string() + ": attribute 'phaseNames' (" + joinWords(info.phaseNames)
+                             + ") is not constant/phaseProperties' phases (" + joinWords(names)
+                             + "): re-run seedParticles and makeBoundaryParticles, or restore phaseProperties");
+    }
+    // what the solver finds wrong with the state (particle ids, phases, dx, extent) names the file
+    SphSolver solver = [&] {
+        try
+        {
+            return SphSolver::fromCase(caseDir, std::move(particles), std::move(info));
+        }
+        catch (const StateError& e)
+        {
+            throw FatalError(stateFile.string() + ": " + e.what());
+        }
+    }();
     logSetup(solver);
 
     FunctionObjectList functions = FunctionObjectList::read(caseDir, solver.data(), solver.time());

@@ -116,4 +116,54 @@ assert rel <= 1e-12, "pressure: max relative difference %g" % rel
 assert np.allclose(mesh.points[:, 0], x[k], rtol=0, atol=0) and np.allclose(mesh.points[:, 1], y[k], rtol=0, atol=0)
 assert hp.max() > 1000, "no hydrostatic pressure at 0.05 s? max p %g" % hp.max()
 PY
+
+# --- corrupted start states: each a clear error naming the file and the attribute or dataset,
+# exit 1, nothing run (before 2026-12-17: a NaN time ran 0 steps and exited 0, 0 particles ran
+# and wrote, duplicate ids and a phase name not in constant/phaseProperties passed, dx 0 / h NaN
+# passed, a particle 1e6 m away ended in std::bad_alloc naming nothing)
+b=$tmp/bad
+mkdir -p "$b"
+cp -r "$c/system" "$c/constant" "$b/"
+echo 'endTime 0.05; writeInterval 0.025; startFrom startTime;' >"$b/system/controlDict.variant"
+corrupt() {   # corrupt <python statements on the h5py File f and its group P>
+    rm -rf "$b/0" "$b"/0.* "$b/VTK"
+    mkdir -p "$b/0"
+    cp "$c/0/particles.h5" "$b/0/"
+    "$py" - "$b/0/particles.h5" "$1" <<'PY'
+import sys, h5py, numpy as np
+with h5py.File(sys.argv[1], "r+") as f:
+    P = f["particles"]
+    def setds(name, values):
+        del P[name]; P.create_dataset(name, data=values)
+    exec(sys.argv[2])
+PY
+}
+state="$b/0/particles.h5"
+corrupt 'f.attrs["time"] = np.float64("nan")'
+expect 1 "$state: attribute 'time' is nan" "$bin/twoPhaseSph" -case "$b"
+[ ! -d "$b/0.025" ] || fail "a state with a NaN time was run"
+corrupt 'f.attrs["h"] = np.float64("nan")'
+expect 1 "$state: attribute 'h' is nan" "$bin/twoPhaseSph" -case "$b"
+corrupt 'f.attrs["dx"] = np.float64(0)'
+expect 0 "WARNING.*does not record its particle spacing \\(dx 0\\)" "$bin/twoPhaseSph" -case "$b"
+corrupt 'f.attrs["dt"] = np.float64(-1)'
+expect 1 "$state: attribute 'dt' is -1" "$bin/twoPhaseSph" -case "$b"
+corrupt 'ids = P["id"][:]; ids[1] = ids[0]; setds("id", ids)'
+expect 1 "$state: dataset /particles/id: id 0 appears more than once" "$bin/twoPhaseSph" -case "$b"
+corrupt 'x = P["x"][:]; x[3] = np.inf; setds("x", x)'
+expect 1 "$state: datasets /particles/x, y: particle 3 .* not a finite position" "$bin/twoPhaseSph" -case "$b"
+corrupt 'rho = P["rho"][:]; rho[5] = 0; setds("rho", rho)'
+expect 1 "$state: datasets /particles/m, rho: particle 5 .*rho 0" "$bin/twoPhaseSph" -case "$b"
+corrupt 'f.attrs.modify("phaseNames", np.array([b"oil"], dtype=h5py.string_dtype()))'
+expect 1 "$state: attribute 'phaseNames' \\(oil\\) is not constant/phaseProperties' phases \\(water\\)" "$bin/twoPhaseSph" -case "$b"
+corrupt 'ph = P["phase"][:]; ph[0] = 3; setds("phase", ph)'
+expect 1 "$state: dataset /particles/phase: particle 0 .*has phase 3" "$bin/twoPhaseSph" -case "$b"
+corrupt 'x = P["x"][:]; y = P["y"][:]; k = int(np.argmax(P["kind"][:] == 0)); x[k] = 1e6; setds("x", x)'
+expect 1 "$state: the particles span .* particle id [0-9]+ is at \\(1e\\+06, " "$bin/twoPhaseSph" -case "$b"
+corrupt 'n = 0
+for k in list(P.keys()):
+    d = P[k][:0]; del P[k]; P.create_dataset(k, data=d)
+f.attrs.modify("nParticles", np.int64(0))'
+expect 1 "$state: attribute 'nParticles' is 0" "$bin/twoPhaseSph" -case "$b"
+
 echo "twoPhaseSph CLI test passed"

@@ -162,6 +162,7 @@ int main(int argc, char** argv)
         d.g = readGravity(caseDir);
 
         readState(times.front().path / "particles.h5", d.p, d.info);
+        validateState(times.front().path / "particles.h5", d.p, d.info);
         if (d.info.dx > 0.0 && !sameParticleSpacing(d.info.dx, d.schemes.dx))
             warning((times.front().path / "particles.h5").string() + ": saved with dx " + formatNumber(d.info.dx)
                     + ", system/sphSchemes has particleSpacing " + formatNumber(d.schemes.dx)
@@ -192,7 +193,11 @@ int main(int argc, char** argv)
 
         for (std::size_t k = 0; k < times.size(); ++k)
         {
-            if (k > 0) readState(times[k].path / "particles.h5", d.p, d.info);
+            if (k > 0)
+            {
+                readState(times[k].path / "particles.h5", d.p, d.info);
+                validateState(times[k].path / "particles.h5", d.p, d.info);
+            }
             Info << "Time = " << times[k].name << '\n';
             functions.execute(d, true);
         }

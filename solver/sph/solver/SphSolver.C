@@ -1,6 +1,7 @@
 #include "SphSolver.H"
 
 #include "CellSort.H"
+#include "Log.H"
 #include "Kernels.H"
 #include "WallPhaseStates.H"
 #include "PairRates.H"
@@ -29,6 +30,9 @@ SphSolver::SphSolver(ParticleSet particles, StateInfo info, SphSchemes schemes,
            << "; re-run seedParticles and makeBoundaryParticles";
         throw FatalError(os.str());
     }
+    if (!(d_.info.dx > 0))
+        warning("the start state does not record its particle spacing (dx 0): using system/sphSchemes' "
+                "particleSpacing " + std::to_string(schemes.dx) + " without a check against the seeding");
     d_.info.dx = schemes.dx;
     d_.info.h = schemes.h;
 
@@ -38,11 +42,11 @@ SphSolver::SphSolver(ParticleSet particles, StateInfo info, SphSchemes schemes,
     for (std::size_t i = 0; i < P.size(); ++i)
     {
         if (P.phase[i] < 0 || static_cast<std::size_t>(P.phase[i]) >= d_.phases.size())
-            throw FatalError("particle id " + std::to_string(P.id[i]) + " has phase index "
+            throw StateError("particle id " + std::to_string(P.id[i]) + " has phase index "
                              + std::to_string(P.phase[i]) + " but constant/phaseProperties lists "
                              + std::to_string(d_.phases.size()) + " phase(s)");
         if (P.id[i] < 0 || static_cast<std::size_t>(P.id[i]) >= P.size())
-            throw FatalError("particle ids must be 0..N-1 (found id " + std::to_string(P.id[i]) + ")");
+            throw StateError("particle ids must be 0..N-1 (found id " + std::to_string(P.id[i]) + ")");
         if (P.isFluid(i)) ++d_.nFluid; else ++d_.nWall;
     }
     d_.resizeScratch();
@@ -125,6 +129,28 @@ void SphSolver::setDomain()
         if (P.size() == 0) { x0 = y0 = 0; x1 = y1 = 1; }
         const double m = 0.1 * std::max(x1 - x0, y1 - y0) + 4.0 * d_.schemes.h;
         x0 -= m; y0 -= m; x1 += m; y1 += m;
+    }
+    // a cell grid that cannot fit (a particle far from the others: before 2026-12-17 the
+    // run died in std::bad_alloc naming nothing): 2e8 cells are 1.6 GB of offsets alone
+    const double cell = d_.schemes.support();
+    const double nCells = ((x1 - x0) / cell + 2.0) * ((y1 - y0) / cell + 2.0);
+    if (!(nCells < 2e8))
+    {
+        std::vector<double> xs(P.x), ys(P.y);
+        std::nth_element(xs.begin(), xs.begin() + xs.size() / 2, xs.end());
+        std::nth_element(ys.begin(), ys.begin() + ys.size() / 2, ys.end());
+        const double xm = xs[xs.size() / 2], ym = ys[ys.size() / 2];
+        std::size_t far = 0;
+        for (std::size_t i = 1; i < P.size(); ++i)
+            if (std::hypot(P.x[i] - xm, P.y[i] - ym) > std::hypot(P.x[far] - xm, P.y[far] - ym)) far = i;
+        std::ostringstream os;
+        os << "the particles span " << (x1 - x0) << " x " << (y1 - y0) << " m, a cell grid of " << nCells
+           << " cells of " << cell << " m" << (d_.schemes.hasDomain ? " (system/sphSchemes domain)" : "")
+           << ": particle id " << P.id[far] << " is at (" << P.x[far] << ", " << P.y[far]
+           << "), far from the others (median (" << xm << ", " << ym << "))"
+           << (d_.schemes.hasDomain ? "; shrink the domain" : "; check the state, or give system/sphSchemes "
+                                                             "domain { min (x y); max (x y); }");
+        throw StateError(os.str());
     }
     d_.cells.setDomain(x0, y0, x1, y1, d_.schemes.support());
 }

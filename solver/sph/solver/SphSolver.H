@@ -40,6 +40,13 @@ struct DivergenceError : FatalError
     using FatalError::FatalError;
 };
 
+//- The start state does not fit the case (phases, ids, extent): the caller
+//  names the state file
+struct StateError : FatalError
+{
+    using FatalError::FatalError;
+};
+
 class SphSolver
 {
     SolverData d_;
