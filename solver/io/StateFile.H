@@ -24,12 +24,18 @@
         wallImpulseX, wallImpulseY
                      float64   their impulse on the fluid since t = 0 [N s/m]
                                (these three optional: missing = 0)
+        bodyNames    string[]  the rigid bodies (optional: none)
+        bodyStates   float64[] 9 per body, in bodyNames' order: x y [m] theta [rad]
+                               u v [m/s] omega [rad/s] ax ay [m/s^2] alpha [rad/s^2]
     /particles                 group, one 1-D dataset of length N per field
                                (see ParticleSet.H for their meaning):
         x y u v rho p ax ay drho k m nx ny wx wy float64 (k optional: missing = 1)
         phase layer group                        int32
         kind                                     uint8 (0 fluid, 1 wall, 2 body)
         id                                       int64
+
+  Velocities (u, v of the particles, of free bodies) are the leapfrog's
+  half-step values: at t - dt/2 for the saved time t (about u + dt/2 ax at t).
 
   Example (h5py):
       f = h5py.File("0/particles.h5"); x = f["particles/x"][:]
