@@ -245,7 +245,41 @@ status=0; "$srcDir/Allrun" -label > /dev/null 2>&1 || status=$?
 check "Allrun -label without a value exits 2" test "$status" -eq 2
 check ".ci/run calls exactly ./Allrun -test" grep -qx './Allrun -test' "$srcDir/.ci/run"
 
-for f in Allrun .ci/run etc/bootstrap etc/RunFunctions etc/CleanFunctions; do
+#------------------------------------------------------------------------------
+# a tutorial copied out of the tree, as an OpenFOAM user does (cp -r, links and all): without
+# etc/bashrc a clear error; with it, Allrun -test runs there and Allclean leaves the inputs
+check "no tutorial geometry is a symbolic link (a copied case keeps its geometry)" \
+    bash -c "[ -z \"\$(find '$srcDir/tutorials' -type l)\" ]"
+check "damBreak/zhou1999 and zhou1999TwoPhase hold the same zhou1999.geo" \
+    cmp -s "$srcDir/tutorials/damBreak/zhou1999/constant/geometry/zhou1999.geo" \
+           "$srcDir/tutorials/damBreak/zhou1999TwoPhase/constant/geometry/zhou1999.geo"
+mkdir -p "$tmp/run"
+cp -r "$srcDir/tutorials/hydrostatic/tank" "$tmp/run/"
+"$tmp/run/tank/Allclean" > /dev/null 2>&1 || true     # outputs of a run in the source tree, if any
+# (an Allclean without etc/bashrc fails like Allrun: nothing is removed then)
+(cd "$tmp/run/tank" && find . -type f | sort) > "$tmp/copied.files"
+status=0
+out=$(env -u SPH_PROJECT_DIR bash "$tmp/run/tank/Allrun" -test 2>&1) || status=$?
+check "a copied tutorial without etc/bashrc: Allrun exits 1" test "$status" -eq 1
+check "... and says to source etc/bashrc" contains "$out" "etc/bashrc"
+check "etc/bashrc can be sourced under set -euo pipefail and prints nothing" \
+    bash -c "set -euo pipefail; out=\$(. '$srcDir/etc/bashrc'); [ -z \"\$out\" ]"
+out=$(bash -c ". '$srcDir/etc/bashrc'; echo \"\$SPH_PROJECT_DIR|\$(command -v seedParticles || true)\"")
+check "etc/bashrc sets SPH_PROJECT_DIR to the tree" test "${out%%|*}" = "$srcDir"
+if [ -x "$binDir/twoPhaseSph" ]; then
+    status=0
+    out=$(SPH_BIN="$binDir" bash -c ". '$srcDir/etc/bashrc' && '$tmp/run/tank/Allrun' -test" 2>&1) || status=$?
+    check "a copied tutorial with etc/bashrc: Allrun -test runs there (exit 0)" test "$status" -eq 0
+    [ "$status" -eq 0 ] || tail -20 <<< "$out"
+    check "... its plot script found tutorials/resources/python" test -s "$tmp/run/tank/log.plot"
+    SPH_BIN="$binDir" bash -c ". '$srcDir/etc/bashrc' && '$tmp/run/tank/Allclean'" > /dev/null 2>&1
+    check "... and its Allclean leaves exactly the copied files" \
+        bash -c "diff <(cd '$tmp/run/tank' && find . -type f | sort) '$tmp/copied.files'"
+else
+    echo "NOTE: $binDir/twoPhaseSph not built; the copied tutorial's run is not tested"
+fi
+
+for f in Allrun .ci/run etc/bootstrap etc/RunFunctions etc/CleanFunctions etc/bashrc; do
     check "bash -n $f" bash -n "$srcDir/$f"
 done
 if command -v shellcheck > /dev/null 2>&1; then

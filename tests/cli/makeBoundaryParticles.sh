@@ -23,7 +23,7 @@ expect 2 "noSuchOption" "$bin/makeBoundaryParticles" -noSuchOption
 
 c=$tmp/tank
 mkdir -p "$c/system" "$c/constant/geometry"
-cp "$src/tutorials/resources/geometry/hydrostaticTank.geo" "$c/constant/geometry/tank.geo"
+cp "$src/tutorials/hydrostatic/tank/constant/geometry/hydrostaticTank.geo" "$c/constant/geometry/tank.geo"
 cat >"$c/system/sphSchemes" <<'DICT'
 particleSpacing 0.02;
 hByDx 1.3;

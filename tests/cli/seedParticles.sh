@@ -25,7 +25,7 @@ expect 2 "dx" "$bin/seedParticles" -dx
 # --- a case
 c=$tmp/tank
 mkdir -p "$c/system" "$c/constant/geometry"
-cp "$src/tutorials/resources/geometry/hydrostaticTank.geo" "$c/constant/geometry/tank.geo"
+cp "$src/tutorials/hydrostatic/tank/constant/geometry/hydrostaticTank.geo" "$c/constant/geometry/tank.geo"
 cat >"$c/system/sphSchemes" <<'DICT'
 particleSpacing 0.02;
 hByDx 1.3;
@@ -38,6 +38,13 @@ DICT
 echo 'value (0 -9.81);' >"$c/constant/g"
 
 expect 1 "system/seedDict" "$bin/seedParticles" -case "$c"          # missing seedDict
+
+# a geometry link that dangles (a case copied with cp -r from where links resolved) is named as such
+printf 'geometry "constant/geometry/link.geo";\nregions { water { surface water; phase water; } }\n' >"$c/system/seedDict"
+ln -s ../../../nowhere/tank.geo "$c/constant/geometry/link.geo"
+expect 1 "seedDict:1: .*link.geo is a symbolic link to ../../../nowhere/tank.geo, which does not exist.*cp -rL" \
+    "$bin/seedParticles" -case "$c"
+rm "$c/constant/geometry/link.geo"
 
 cat >"$c/system/seedDict" <<'DICT'
 geometry "constant/geometry/tank.geo";

@@ -1,7 +1,7 @@
 #!/bin/bash
 # Regression: free sloshing in the Faltinsen et al. (2000) tank, L = 1.73 m,
 # depth 0.6 m, started from rest with the surface in the first linear mode,
-# eta = a cos(pi x / L), a = 0.04 m (tutorials/resources/geometry/faltinsenFreeSloshing.geo),
+# eta = a cos(pi x / L), a = 0.04 m (tests/data/geometry/faltinsenFreeSloshing.geo),
 # dx = 0.02, 8 s (about 5 periods), with both boundary treatments.
 # Asserted: the period of the fluid's centre of mass (it follows the antisymmetric modes,
 # mode 1 dominating, mode 3 at 1/9 of its amplitude) equals the linear first-mode period
@@ -24,7 +24,7 @@ work=$(mktemp -d); trap 'rm -rf "$work"' EXIT
 for bt in pressureInterpolation dynamic; do
     c="$work/$bt"
     mkdir -p "$c/system" "$c/constant/geometry"
-    cp "$SRC/tutorials/resources/geometry/faltinsenFreeSloshing.geo" "$c/constant/geometry/"
+    cp "$SRC/tests/data/geometry/faltinsenFreeSloshing.geo" "$c/constant/geometry/"
     cat > "$c/system/controlDict" <<EOD
 application twoPhaseSph; startFrom startTime; startTime 0; endTime 8; deltaT 1e-4;
 adjustTimeStep yes; maxCo 0.3; writeControl adjustableRunTime; writeInterval 8; writeVTK no;

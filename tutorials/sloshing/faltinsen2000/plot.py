@@ -30,7 +30,9 @@ import sys
 import h5py
 import numpy as np
 
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "resources", "python"))
+# tutorials/resources/python: through SPH_PROJECT_DIR (RunFunctions, etc/bashrc), so that a copied case runs
+sys.path.insert(0, os.path.join(os.environ.get("SPH_PROJECT_DIR") or os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", ".."),
+                                "tutorials", "resources", "python"))
 import sphtools  # noqa: E402
 
 L, H_TANK, DEPTH, X_GAUGE, G = 1.73, 1.05, 0.6, 0.05, 9.81

@@ -35,7 +35,9 @@ import sys
 import h5py
 import numpy as np
 
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "resources", "python"))
+# tutorials/resources/python: through SPH_PROJECT_DIR (RunFunctions, etc/bashrc), so that a copied case runs
+sys.path.insert(0, os.path.join(os.environ.get("SPH_PROJECT_DIR") or os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", ".."),
+                                "tutorials", "resources", "python"))
 import sphtools  # noqa: E402
 
 RHO, BETA, BREADTH, MASS, G, DROP = 1000.0, 30.0, 0.1, 11.48, 9.81, 0.2
