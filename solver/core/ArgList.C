@@ -246,17 +246,23 @@ int runApplication(int argc, char** argv, const std::string& usage, std::vector<
     }
     catch (const UsageError& e)
     {
+        Info.flush();
+        std::cout.flush();
         std::cerr << exe << ": " << e.what() << "\n\nOptions:\n" << table(specs)
                   << "\nRun '" << exe << " -help' for the full usage.\n";
         return 2;
     }
     catch (const FatalError& e)
     {
+        Info.flush();   // the log (stdout) before the error (stderr): in order in a log file of both
+        std::cout.flush();
         std::cerr << "\n--> FATAL ERROR: " << e.what() << "\n" << std::flush;
         return 1;
     }
     catch (const std::exception& e)
     {
+        Info.flush();
+        std::cout.flush();
         std::cerr << "\n--> FATAL ERROR: " << e.what() << "\n" << std::flush;
         return 1;
     }

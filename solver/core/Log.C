@@ -10,9 +10,18 @@
 namespace sph
 {
 
+void logToStdout(bool on)
+{
+    Info.flush();
+    Info.rdbuf(on ? std::cout.rdbuf() : std::cerr.rdbuf());
+    // flushed at each output, as stderr was: `tail -f log.twoPhaseSph` follows the run live
+    // and the log and a fatal error (stderr) stay in order in a file of both
+    Info.setf(std::ios::unitbuf);
+}
+
 void warning(const std::string& message)
 {
-    std::cerr << "--> WARNING: " << message << '\n';
+    Info << "--> WARNING: " << message << '\n';
 }
 
 const char* version()

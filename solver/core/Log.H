@@ -1,9 +1,13 @@
 /*---------------------------------------------------------------------------*\
   twoPhaseSph: Log
 
-  OpenFOAM-style log helpers. Everything here writes to stderr: the banner and
-  the log of every executable go to stderr so that data written to stdout can
-  be piped (see DESIGN.md section 7).
+  OpenFOAM-style log helpers. The log (banner, progress, warnings) goes to
+  stdout, as OpenFOAM's does (`twoPhaseSph > log`, `| tee log`), except in an
+  executable whose stdout carries data (probeParticles -stdout, chebyshevFilter,
+  sphDictionary): there it goes to stderr, so that the data can be piped.
+  Fatal and usage errors always go to stderr. DESIGN.md section 7 put every
+  log on stderr; changed 2026-12-17 (issue 15): a solver has no data on
+  stdout, and users redirect its stdout.
 
     sph::Info << "Time = " << t << '\n';
     sph::warning("system/controlDict:12: writeInterval: smaller than deltaT");
@@ -17,10 +21,14 @@
 namespace sph
 {
 
-//- Log stream (stderr)
-inline std::ostream& Info = std::cerr;
+//- Log stream: stderr until logToStdout(true)
+inline std::ostream Info(std::cerr.rdbuf());
 
-//- Print "--> WARNING: <message>" on stderr
+//- The log to stdout (on) or stderr (off; the default): an executable
+//  without data on stdout calls it at its start
+void logToStdout(bool on);
+
+//- Print "--> WARNING: <message>" to the log
 void warning(const std::string& message);
 
 //- The toolkit version, "0.1.0"

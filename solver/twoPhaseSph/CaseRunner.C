@@ -214,6 +214,7 @@ int runCase(const ArgList& args)
 {
     const auto& caseDir = args.caseDir();
     if (args.found("threads")) omp_set_num_threads(std::max(1, args.getOrDefault<int>("threads", 1)));
+    logToStdout(true);   // no data on stdout: the log goes there (twoPhaseSph > log)
     printBanner(args.executable(), args);
 
     const ControlDict ctrl = ControlDict::read(caseDir);

@@ -21,7 +21,8 @@ Usage
     Writes  <time>/particles.h5 every write interval (restartable, bitwise),
             VTK/fluid.vtu.series and VTK/walls.vtu.series (open in ParaView),
             postProcessing/<function>/<startTime>/... (system/functions),
-            the log on stderr (runApplication puts it in log.twoPhaseSph);
+            the log on stdout, errors on stderr (runApplication puts both in
+            log.twoPhaseSph; twoPhaseSph > log | tee log work as in OpenFOAM);
             a successful run's log ends with "End".
 
     A progress line (time, step, dt, particle-steps/s, estimated time left)

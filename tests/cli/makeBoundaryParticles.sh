@@ -82,8 +82,8 @@ patches
 }
 DICT
 expect 0 "End" "$bin/makeBoundaryParticles" -case "$c"
-grep -qE "tank +wall +inside +water +3 +636 +204 212 220" "$tmp/err" || { cat "$tmp/err"; fail "summary per layer"; }
-[ ! -s "$tmp/out" ] || fail "makeBoundaryParticles wrote to stdout"
+grep -qE "tank +wall +inside +water +3 +636 +204 212 220" "$tmp/out" || { cat "$tmp/out"; fail "summary per layer"; }
+[ ! -s "$tmp/err" ] || fail "makeBoundaryParticles wrote to stderr on a good run (its log goes to stdout)"
 
 cat >"$c/system/seedDict" <<'DICT'
 geometry "constant/geometry/tank.geo";
@@ -91,7 +91,7 @@ regions { water { surface water; phase water; } }
 DICT
 expect 0 "End" "$bin/seedParticles" -case "$c"
 expect 0 "Keeping 1500 fluid" "$bin/makeBoundaryParticles" -case "$c"
-if grep -q "closer than dx/2" "$tmp/err"; then fail "spurious overlap warning"; fi
+if grep -q "closer than dx/2" "$tmp/out" "$tmp/err"; then fail "spurious overlap warning"; fi
 
 "$py" - "$c/0/particles.h5" <<'PY'
 import sys, h5py, numpy as np
@@ -134,7 +134,7 @@ GEO
 sed -i 's/tank.geo/wide.geo/' "$c/system/seedDict" "$c/system/boundaryDict"
 expect 0 "End" "$bin/seedParticles" -case "$c"
 expect 0 "30 fluid particles are closer than dx/2" "$bin/makeBoundaryParticles" -case "$c"
-grep -q "1530 fluid" "$tmp/err" || fail "overlapping fluid was not kept without -removeOverlap"
+grep -q "1530 fluid" "$tmp/out" || fail "overlapping fluid was not kept without -removeOverlap"
 expect 0 "Removed 30 fluid" "$bin/makeBoundaryParticles" -case "$c" -removeOverlap
 "$py" -c "
 import h5py; f = h5py.File('$c/0/particles.h5', 'r'); k = f['particles/kind'][:]

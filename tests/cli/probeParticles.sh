@@ -170,7 +170,9 @@ EOF2
 
 run "$app" -case "$c"
 check "system/functions runs (exit 0)" test "$status" -eq 0
-check "nothing on stdout without -stdout" test -z "$out"
+check "without -stdout the log goes to stdout (it ends with End)" test "$(tail -n 1 <<< "$out")" = "End"
+check "... and no sample block" lacks "$out" "# wallPressure p"
+check "... and nothing on stderr" test -z "$err"
 for f in wallPressure/0/p wallPressure/0/U gauges/0/height energy/0/energy.dat front/0/extremes.dat; do
     check "writes postProcessing/$f" test -s "$c/postProcessing/$f"
 done

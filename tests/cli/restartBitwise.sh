@@ -22,13 +22,13 @@ trap 'rm -rf "$tmp"' EXIT
 export OMP_WAIT_POLICY=passive
 
 fail() { echo "FAIL: $*" >&2; exit 1; }
-# run <log> <command...>: exit status 0, empty stdout, log ends with End
+# run <log> <command...>: exit status 0, the log (stdout) ends with End, nothing on stderr
 run() {
     local log=$1; shift
     local rc=0
-    "$@" >"$log.out" 2>"$log" || rc=$?
-    [ "$rc" -eq 0 ] || { tail -20 "$log" >&2; fail "'$*' exited $rc"; }
-    [ ! -s "$log.out" ] || fail "'$*' wrote to stdout"
+    "$@" >"$log" 2>"$log.err" || rc=$?
+    [ "$rc" -eq 0 ] || { tail -20 "$log" "$log.err" >&2; fail "'$*' exited $rc"; }
+    [ ! -s "$log.err" ] || { cat "$log.err" >&2; fail "'$*' wrote to stderr on a good run"; }
     [ "$(tail -n 1 "$log")" = "End" ] || { tail -5 "$log" >&2; fail "'$*': log does not end with End"; }
 }
 

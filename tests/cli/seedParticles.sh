@@ -99,8 +99,8 @@ hydrostatic on;
 DICT
 expect 2 "dx" "$bin/seedParticles" -case "$c" -dx -1
 expect 0 "End" "$bin/seedParticles" -case "$c"
-grep -q "1500" "$tmp/err" || fail "summary does not report 1500 particles"
-[ ! -s "$tmp/out" ] || fail "seedParticles wrote to stdout"
+grep -q "1500" "$tmp/out" || fail "summary does not report 1500 particles"
+[ ! -s "$tmp/err" ] || fail "seedParticles wrote to stderr on a good run (its log goes to stdout)"
 
 # fluid only: 50 x 30 particles, hydrostatic bottom row p = rho0 g (0.6 - dx/2)
 "$py" - "$c/0/particles.h5" <<'PY'

@@ -66,9 +66,9 @@ EOF
 "$py" "$tmp/writeState.py" "$case"
 
 expect 0 "$bin" -case "$case"
-[ ! -s "$tmp/out" ] || fail "sphToVTK wrote to stdout"
-grep -q "^End" "$tmp/err" || fail "log does not end with End"
-grep -q "WARNING" "$tmp/err" || fail "no warning for the time directory without particles.h5"
+[ ! -s "$tmp/err" ] || fail "sphToVTK wrote to stderr on a good run (its log goes to stdout)"
+grep -q "^End" "$tmp/out" || fail "log does not end with End"
+grep -q "WARNING" "$tmp/out" || fail "no warning for the time directory without particles.h5"
 for f in fluid.vtu.series walls.vtu.series fluid_0.vtu fluid_5000.vtu walls_0.vtu walls_5000.vtu; do
     [ -f "$case/VTK/$f" ] || fail "VTK/$f missing"
 done

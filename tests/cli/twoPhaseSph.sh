@@ -68,8 +68,8 @@ grep -q 'hydrostaticTank.geo' "$c/system/seedDict" || fail "seedDict does not us
 expect 0 "End" "$bin/seedParticles" -case "$c"
 expect 0 "End" "$bin/makeBoundaryParticles" -case "$c"
 expect 0 "" "$bin/twoPhaseSph" -case "$c"
-cp "$tmp/err" "$tmp/log.twoPhaseSph"
-[ ! -s "$tmp/out" ] || { head -5 "$tmp/out" >&2; fail "twoPhaseSph wrote to stdout (data-only channel)"; }
+cp "$tmp/out" "$tmp/log.twoPhaseSph"   # the log goes to stdout (OpenFOAM's habit: twoPhaseSph > log)
+[ ! -s "$tmp/err" ] || { head -5 "$tmp/err" >&2; fail "twoPhaseSph wrote to stderr on a good run (errors only)"; }
 [ "$(tail -n 1 "$tmp/log.twoPhaseSph")" = "End" ] || { tail -5 "$tmp/log.twoPhaseSph" >&2; fail "the log does not end with End"; }
 grep -q "FATAL\|WARNING" "$tmp/log.twoPhaseSph" && { cat "$tmp/log.twoPhaseSph" >&2; fail "the log has an error or warning"; }
 for t in 0.025 0.05; do
@@ -142,6 +142,10 @@ state="$b/0/particles.h5"
 corrupt 'f.attrs["time"] = np.float64("nan")'
 expect 1 "$state: attribute 'time' is nan" "$bin/twoPhaseSph" -case "$b"
 [ ! -d "$b/0.025" ] || fail "a state with a NaN time was run"
+# the log (stdout) and the error (stderr) in one file keep their order (runApplication's log.*)
+"$bin/twoPhaseSph" -case "$b" >"$tmp/both" 2>&1 || true
+[ "$(grep -v '^$' "$tmp/both" | tail -n 1 | cut -c1-16)" = "--> FATAL ERROR:" ] || { cat "$tmp/both" >&2; fail "the fatal error is not the last line of stdout+stderr"; }
+grep -q "^Create time\|twoPhaseSph" "$tmp/both" || fail "no banner before the error"
 corrupt 'f.attrs["h"] = np.float64("nan")'
 expect 1 "$state: attribute 'h' is nan" "$bin/twoPhaseSph" -case "$b"
 corrupt 'f.attrs["dx"] = np.float64(0)'

@@ -18,7 +18,7 @@ Description
     particles replaced; ids are renumbered 0..N-1, fluid first. Fluid
     particles closer than dx/2 to a wall particle are reported (and removed
     with -removeOverlap). A summary (particles per patch and layer) goes to
-    stderr.
+    the log (stdout).
 
 Usage
     makeBoundaryParticles [-case DIR] [-dx VALUE] [-dict FILE]
@@ -89,6 +89,7 @@ int main(int argc, char** argv)
          {"removeOverlap", "", "delete fluid particles closer than dx/2 to a wall particle"},
          {"verbose", "", "let gmsh print its messages"}},
         [](const ArgList& args) {
+            logToStdout(true);   // no data on stdout: the log goes there
             printBanner(args.executable(), args);
             const auto& caseDir = args.caseDir();
 

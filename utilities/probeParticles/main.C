@@ -31,7 +31,8 @@ Description
     Both may be given (two blocks); they replace system/functions.
 
     A selected time directory without particles.h5 is skipped with a
-    warning. The log goes to stderr, data only to stdout.
+    warning. The log goes to stdout, or to stderr where the samples go to
+    stdout (-stdout, -probe, -gauge), which then carries data only.
 
 Usage
     probeParticles [-case DIR] [-time LIST | -latestTime] [-noZero]
@@ -143,6 +144,8 @@ int main(int argc, char** argv)
             inlineText += "gauge { type waveGauges; x (" + formatNumber(x) + "); }\n";
         }
 
+        // the log to stdout unless the samples go there (-stdout, -probe, -gauge)
+        logToStdout(!(inlineProbes || args.found("stdout")));
         printBanner(args.executable(), args);
         const fs::path& caseDir = args.caseDir();
 

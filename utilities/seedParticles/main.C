@@ -19,7 +19,7 @@ Description
     system/controlDict, default 0). If that file exists, its
     wall and body particles (from makeBoundaryParticles) are kept and its
     fluid particles replaced; ids are renumbered 0..N-1, fluid first. A
-    summary (particles, mass and area per region) goes to stderr.
+    summary (particles, mass and area per region) goes to the log (stdout).
 
 Usage
     seedParticles [-case DIR] [-dx VALUE] [-dict FILE] [-verbose]
@@ -85,6 +85,7 @@ int main(int argc, char** argv)
          {"dict", "FILE", "seeding dictionary (default system/seedDict)"},
          {"verbose", "", "let gmsh print its messages"}},
         [](const ArgList& args) {
+            logToStdout(true);   // no data on stdout: the log goes there
             printBanner(args.executable(), args);
             const auto& caseDir = args.caseDir();
 

@@ -15,7 +15,7 @@ Description
     walls files also carry normal, layer and group. Existing series files
     are updated: entries of the converted times are replaced, others kept.
     A selected time directory without particles.h5 is skipped with a
-    warning. The log goes to stderr; nothing is written to stdout.
+    warning. The log goes to stdout (nothing else is written there).
 
 Usage
     sphToVTK [-case DIR] [-time LIST | -latestTime]
@@ -44,6 +44,7 @@ int main(int argc, char** argv)
 {
     using namespace sph;
     return runApplication(argc, argv, applicationUsage, timeSelectionOptions(), [](const ArgList& args) {
+        logToStdout(true);   // no data on stdout: the log goes there
         printBanner(args.executable(), args);
         const auto& caseDir = args.caseDir();
 
