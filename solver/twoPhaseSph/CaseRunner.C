@@ -15,6 +15,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <csignal>
 #include <cmath>
 #include <cstdio>
 #include <iomanip>
@@ -40,6 +41,11 @@ std::string formatDuration(double s)
     return os.str();
 }
 
+// SIGTERM (a batch system's time limit, kill) or SIGINT (Ctrl-C): the time loop
+// finishes its step, writes the state and stops (exit 128 + the signal)
+volatile std::sig_atomic_t stopSignal = 0;
+extern "C" void onStopSignal(int s) { stopSignal = s; }
+
 class Writer
 {
     std::filesystem::path case_;
@@ -47,6 +53,7 @@ class Writer
     VtkSeriesWriter fluidVtk_, wallVtk_;
     std::vector<std::size_t> fluidIdx_, wallIdx_;
     std::vector<std::string> written_;
+    std::int64_t lastStep_ = -1;   //!< the step last written (a stop right after a write writes nothing)
 
 public:
     Writer(const std::filesystem::path& caseDir, const ControlDict& c)
@@ -66,6 +73,8 @@ public:
     void write(const SphSolver& s, bool isStart)
     {
         const std::string tn = timeName(s.time());
+        if (!isStart && s.timeIndex() == lastStep_) return;
+        lastStep_ = s.timeIndex();
         if (!isStart)
         {
             std::filesystem::create_directories(case_ / tn);
@@ -256,9 +265,24 @@ int runCase(const ArgList& args)
 
     TimeControl time(ctrl, solver.time(), solver.timeIndex());
     Progress progress(solver, ctrl.endTime);
+    std::signal(SIGTERM, onStopSignal);
+    std::signal(SIGINT, onStopSignal);
     Info << "Starting time loop\n";
     while (time.running(solver.time()))
     {
+        if (stopSignal)
+        {
+            // the state of the last completed step, as at a write: restartable with latestTime
+            const int sig = stopSignal;
+            writer.write(solver, false);
+            functions.write();
+            progress.summary();
+            Info << "Stopped by " << (sig == SIGINT ? "SIGINT" : "SIGTERM") << " at time "
+                 << timeName(solver.time()) << " (step " << solver.timeIndex() << "): state written to "
+                 << (caseDir / timeName(solver.time())).string()
+                 << "; 'startFrom latestTime' continues from it\n";
+            return 128 + sig;
+        }
         const double dt = time.deltaT(solver.time(), solver.timeIndex(),
                                       [&](double maxCo) { return solver.maxDeltaT(maxCo); });
         solver.preSolve();

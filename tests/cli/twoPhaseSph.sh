@@ -117,6 +117,29 @@ assert np.allclose(mesh.points[:, 0], x[k], rtol=0, atol=0) and np.allclose(mesh
 assert hp.max() > 1000, "no hydrostatic pressure at 0.05 s? max p %g" % hp.max()
 PY
 
+# --- SIGTERM (a batch system's limit) and SIGINT (Ctrl-C): the step finishes, the state is written,
+# exit 128 + signal, and startFrom latestTime continues from it (before 2026-12-17 nothing was written)
+for sig in TERM INT; do
+    s=$tmp/sig$sig
+    rm -rf "$s"; mkdir -p "$s"
+    cp -r "$c/system" "$c/constant" "$c/0" "$s/"
+    echo 'endTime 100; writeInterval 50; startFrom startTime;' >"$s/system/controlDict.variant"
+    OMP_NUM_THREADS=1 "$bin/twoPhaseSph" -case "$s" >"$s/log" 2>&1 &
+    pid=$!
+    for _ in $(seq 1 100); do grep -q "Starting time loop" "$s/log" && break; sleep 0.1; done
+    sleep 0.5
+    kill -"$sig" "$pid"
+    rc=0; wait "$pid" || rc=$?
+    want=$((128 + $(kill -l "$sig")))
+    [ "$rc" -eq "$want" ] || { cat "$s/log" >&2; fail "SIG$sig: exit $rc, expected $want"; }
+    grep -q "Stopped by SIG$sig at time" "$s/log" || { tail -5 "$s/log" >&2; fail "SIG$sig: the log does not say it stopped"; }
+    last=$(find "$s" -mindepth 1 -maxdepth 1 -type d -name '[0-9]*' ! -name 0 -printf '%f\n' | sort -g | tail -n 1)
+    [ -n "$last" ] && [ -f "$s/$last/particles.h5" ] || fail "SIG$sig: no state written at the stop"
+    grep -q "state written to .*$last" "$s/log" || fail "SIG$sig: the log does not name the written state $last"
+    echo "endTime $(awk -v t="$last" 'BEGIN { print t + 0.01 }'); writeInterval 1; startFrom latestTime;" >"$s/system/controlDict.variant"
+    expect 0 "Reading .*$last/particles.h5" "$bin/twoPhaseSph" -case "$s"
+done
+
 # --- corrupted start states: each a clear error naming the file and the attribute or dataset,
 # exit 1, nothing run (before 2026-12-17: a NaN time ran 0 steps and exited 0, 0 particles ran
 # and wrote, duplicate ids and a phase name not in constant/phaseProperties passed, dx 0 / h NaN
