@@ -30,6 +30,10 @@ double ControlDict::nextWriteTime(double t) const
 
 ControlDict ControlDict::fromDictionary(const Dictionary& d)
 {
+    // OpenFOAM's habit: function objects inside controlDict
+    if (d.found("functions"))
+        d.fatal("functions", "function objects go in their own file here, system/functions (the same entries: "
+                             "move this dictionary's contents there; etc/caseDicts/annotated/functions lists them)");
     d.checkKeys({"application", "startFrom", "startTime", "endTime", "deltaT", "adjustTimeStep",
                  "maxCo", "maxDeltaT", "writeControl", "writeInterval", "writeTimes", "purgeWrite", "writeVTK",
                  "writeFormat", "writePrecision", "timePrecision"});

@@ -49,6 +49,13 @@ echo 'maxDeltaT 1' >>"$c/system/controlDict"
 line=$(wc -l <"$c/system/controlDict")
 expect 1 "system/controlDict:$line: .*maxDeltaT.*';'" "$bin/twoPhaseSph" -case "$c"
 
+# OpenFOAM's functions inside controlDict: an error naming system/functions
+cp "$tmp/controlDict.orig" "$c/system/controlDict"
+printf 'functions\n{\n    p { type probes; fields (p); probeLocations ((0.5 0.1)); }\n}\n' >>"$c/system/controlDict"
+line=$(grep -n '^functions' "$c/system/controlDict" | cut -d: -f1)
+expect 1 "system/controlDict:$line: functions: function objects go in their own file here, system/functions" \
+    "$bin/twoPhaseSph" -case "$c"
+
 # misspelled key
 sed 's/^endTime /endTme  /' "$tmp/controlDict.orig" >"$c/system/controlDict"
 line=$(grep -n '^endTme' "$c/system/controlDict" | cut -d: -f1)
