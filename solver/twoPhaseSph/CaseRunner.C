@@ -217,6 +217,34 @@ public:
     }
 };
 
+//- The solver on the start state: the state validated (validateState), its phases those
+//  of constant/phaseProperties; what the solver finds wrong with it names the file
+SphSolver startSolver(const std::filesystem::path& caseDir, const std::filesystem::path& stateFile)
+{
+    ParticleSet particles;
+    StateInfo info;
+    readState(stateFile, particles, info);
+    validateState(stateFile, particles, info);
+    Info << "Reading " << stateFile.string() << ": " << particles.size()
+         << " particles, time " << info.time << ", step " << info.step << "\n";
+    if (!info.phaseNames.empty())
+    {
+        const std::vector<std::string> names = PhaseProperties::read(caseDir).names();
+        if (info.phaseNames != names)
+            throw FatalError(stateFile.string() + ": attribute 'phaseNames' (" + joinWords(info.phaseNames)
+                             + ") is not constant/phaseProperties' phases (" + joinWords(names)
+                             + "): re-run seedParticles and makeBoundaryParticles, or restore phaseProperties");
+    }
+    try
+    {
+        return SphSolver::fromCase(caseDir, std::move(particles), std::move(info));
+    }
+    catch (const StateError& e)
+    {
+        throw FatalError(stateFile.string() + ": " + e.what());
+    }
+}
+
 } // namespace
 
 int runCase(const ArgList& args)
@@ -227,34 +255,7 @@ int runCase(const ArgList& args)
     printBanner(args.executable(), args);
 
     const ControlDict ctrl = ControlDict::read(caseDir);
-    const std::filesystem::path startDir = startDirectory(caseDir, ctrl);
-    ParticleSet particles;
-    StateInfo info;
-    const std::filesystem::path stateFile = startDir / "particles.h5";
-    readState(stateFile, particles, info);
-    validateState(stateFile, particles, info);
-    Info << "Reading " << stateFile.string() << ": " << particles.size()
-         << " particles, time " << info.time << ", step " << info.step << "\n";
-    if (!info.phaseNames.empty())
-    {
-        // the phase indices of the state mean the phases of constant/phaseProperties
-        const std::vector<std::string> names = PhaseProperties::read(caseDir).names();
-        if (info.phaseNames != names)
-            throw FatalError(stateFile.string() + ": attribute 'phaseNames' (" + joinWords(info.phaseNames)
-                             + ") is not constant/phaseProperties' phases (" + joinWords(names)
-                             + "): re-run seedParticles and makeBoundaryParticles, or restore phaseProperties");
-    }
-    // what the solver finds wrong with the state (particle ids, phases, dx, extent) names the file
-    SphSolver solver = [&] {
-        try
-        {
-            return SphSolver::fromCase(caseDir, std::move(particles), std::move(info));
-        }
-        catch (const StateError& e)
-        {
-            throw FatalError(stateFile.string() + ": " + e.what());
-        }
-    }();
+    SphSolver solver = startSolver(caseDir, startDirectory(caseDir, ctrl) / "particles.h5");
     logSetup(solver);
 
     FunctionObjectList functions = FunctionObjectList::read(caseDir, solver.data(), solver.time());
