@@ -245,6 +245,24 @@ SphSolver startSolver(const std::filesystem::path& caseDir, const std::filesyste
     }
 }
 
+//- Time directories after the start time are an earlier run's: this run replaces those it
+//  writes again and leaves the others (and their VTK files), which ParaView and
+//  probeParticles would then mix with this run's
+void warnStaleTimes(const std::filesystem::path& caseDir, double startTime)
+{
+    std::vector<std::string> later;
+    for (const auto& t : listTimeDirs(caseDir))
+        if (t.value > startTime * (1.0 + 1e-12) + 1e-15) later.push_back(t.name);
+    if (later.empty()) return;
+    const std::string list = later.size() <= 4 ? joinWords(later, " ")
+                                               : later.front() + " ... " + later.back();
+    warning(caseDir.string() + ": " + std::to_string(later.size()) + " time director"
+            + (later.size() == 1 ? "y" : "ies") + " after the start time " + timeName(startTime) + " (" + list
+            + ") from an earlier run: this run overwrites those it writes again and leaves the others "
+              "(with their VTK files); remove them first (./Allclean, or rm -r those directories) for one "
+              "clean series");
+}
+
 } // namespace
 
 int runCase(const ArgList& args)
@@ -256,6 +274,7 @@ int runCase(const ArgList& args)
 
     const ControlDict ctrl = ControlDict::read(caseDir);
     SphSolver solver = startSolver(caseDir, startDirectory(caseDir, ctrl) / "particles.h5");
+    warnStaleTimes(caseDir, solver.time());
     logSetup(solver);
 
     FunctionObjectList functions = FunctionObjectList::read(caseDir, solver.data(), solver.time());

@@ -124,6 +124,12 @@ assert np.allclose(mesh.points[:, 0], x[k], rtol=0, atol=0) and np.allclose(mesh
 assert hp.max() > 1000, "no hydrostatic pressure at 0.05 s? max p %g" % hp.max()
 PY
 
+# --- a re-run from the start over an earlier run's later times: a warning names them
+cp -r "$c" "$tmp/stale"
+echo 'endTime 0.025; writeInterval 0.025; startFrom startTime;' >"$tmp/stale/system/controlDict.variant"
+expect 0 "WARNING: .*stale: 2 time directories after the start time 0 \\(0.025 0.05\\) from an earlier run" \
+    "$bin/twoPhaseSph" -case "$tmp/stale"
+
 # --- SIGTERM (a batch system's limit) and SIGINT (Ctrl-C): the step finishes, the state is written,
 # exit 128 + signal, and startFrom latestTime continues from it (before 2026-12-17 nothing was written)
 for sig in TERM INT; do
