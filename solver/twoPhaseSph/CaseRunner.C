@@ -259,8 +259,8 @@ void warnStaleTimes(const std::filesystem::path& caseDir, double startTime)
     warning(caseDir.string() + ": " + std::to_string(later.size()) + " time director"
             + (later.size() == 1 ? "y" : "ies") + " after the start time " + timeName(startTime) + " (" + list
             + ") from an earlier run: this run overwrites those it writes again and leaves the others "
-              "(with their VTK files); remove them first (./Allclean, or rm -r those directories) for one "
-              "clean series");
+              "(with their VTK files); remove them first for one clean series: listTimes -case "
+            + caseDir.string() + " -time '" + later.front() + ":' -rm (or ./Allclean)");
 }
 
 } // namespace

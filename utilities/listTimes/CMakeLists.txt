@@ -1,0 +1,1 @@
+sph_application(listTimes SOURCES main.C LIBS sph::core)
