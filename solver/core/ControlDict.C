@@ -36,7 +36,7 @@ ControlDict ControlDict::fromDictionary(const Dictionary& d)
                              "move this dictionary's contents there; etc/caseDicts/annotated/functions lists them)");
     d.checkKeys({"application", "startFrom", "startTime", "endTime", "deltaT", "adjustTimeStep",
                  "maxCo", "maxDeltaT", "writeControl", "writeInterval", "writeTimes", "purgeWrite", "writeVTK",
-                 "writeFormat", "writePrecision", "timePrecision"});
+                 "writeFormat", "writePrecision", "timePrecision", "stopAt", "runTimeModifiable"});
     ControlDict c;
     c.application = d.getOrDefault<std::string>("application", c.application);
     c.startFromLatest = d.getChoiceOrDefault("startFrom", {"startTime", "latestTime"}, "startTime") == "latestTime";
@@ -68,6 +68,10 @@ ControlDict ControlDict::fromDictionary(const Dictionary& d)
     }
     c.purgeWrite = d.getOrDefaultInRange<int>("purgeWrite", 0, 0, 1000000);
     c.writeVTK = d.getOrDefault<bool>("writeVTK", true);
+    const std::string sa = d.getChoiceOrDefault("stopAt", {"endTime", "writeNow", "noWriteNow", "nextWrite"}, "endTime");
+    c.stopAt = sa == "writeNow" ? StopAt::writeNow : sa == "noWriteNow" ? StopAt::noWriteNow
+             : sa == "nextWrite" ? StopAt::nextWrite : StopAt::endTime;
+    c.runTimeModifiable = d.getOrDefault<bool>("runTimeModifiable", true);
     d.getChoiceOrDefault("writeFormat", {"binary", "ascii"}, "binary");   // HDF5 state: always binary
     return c;
 }

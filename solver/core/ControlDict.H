@@ -32,6 +32,9 @@ namespace sph
 {
 
 enum class WriteControl { timeStep, runTime, adjustableRunTime };
+//- OpenFOAM's stopAt: at endTime; at once, writing the state; at once, without
+//  writing; at the next write
+enum class StopAt { endTime, writeNow, noWriteNow, nextWrite };
 
 struct ControlDict
 {
@@ -48,6 +51,8 @@ struct ControlDict
     std::vector<double> writeTimes;     //!< extra write times, ascending
     int purgeWrite = 0;
     bool writeVTK = true;
+    StopAt stopAt = StopAt::endTime;
+    bool runTimeModifiable = true;      //!< re-read while running when the file changes
 
     static ControlDict read(const std::filesystem::path& caseDir);
     //- The initial time of a case for the pre-processing utilities (seedParticles,

@@ -22,6 +22,12 @@ double TimeControl::fitToTarget(double t, double dt) const
     return dt;
 }
 
+void TimeControl::reset(double t)
+{
+    tWrite_ = ctrl_.nextWriteTime(t);
+    eps_ = 1e-9 * std::max(1.0, ctrl_.endTime);
+}
+
 bool TimeControl::writeNow(double t, std::int64_t step)
 {
     if (ctrl_.writeControl == WriteControl::timeStep)

@@ -57,6 +57,10 @@ public:
     //  write now (the next write time is then the following one)
     bool writeNow(double t, std::int64_t step);
 
+    //- After the controlDict it refers to changed (re-read while running): the
+    //  next write time from t and the tolerance from the new values
+    void reset(double t);
+
 private:
     //- dt shortened to hit the next write or end time exactly (see the header)
     double fitToTarget(double t, double dt) const;

@@ -46,6 +46,49 @@ std::string formatDuration(double s)
 volatile std::sig_atomic_t stopSignal = 0;
 extern "C" void onStopSignal(int s) { stopSignal = s; }
 
+//- system/controlDict re-read while running (OpenFOAM's runTimeModifiable): when the file
+//  changes (checked every 10 steps), its values apply from the next step; startTime and
+//  startFrom keep the run's. A broken edit is a warning, and the run goes on as it was.
+class ControlDictWatcher
+{
+    std::filesystem::path case_;
+    std::filesystem::file_time_type stamp_;
+    std::int64_t lastCheck_ = -1;
+
+public:
+    explicit ControlDictWatcher(const std::filesystem::path& caseDir)
+    :   case_(caseDir)
+    {
+        std::error_code ec;
+        stamp_ = std::filesystem::last_write_time(caseDir / "system" / "controlDict", ec);
+    }
+
+    void update(ControlDict& ctrl, TimeControl& time, double t, std::int64_t step)
+    {
+        if (!ctrl.runTimeModifiable || (lastCheck_ >= 0 && step - lastCheck_ < 10)) return;
+        lastCheck_ = step;
+        std::error_code ec;
+        const auto now = std::filesystem::last_write_time(case_ / "system" / "controlDict", ec);
+        if (ec || now == stamp_) return;
+        stamp_ = now;
+        try
+        {
+            ControlDict next = ControlDict::read(case_);
+            next.startTime = ctrl.startTime;
+            next.startFromLatest = ctrl.startFromLatest;
+            ctrl = next;   // TimeControl and Writer refer to it
+            time.reset(t);
+            Info << "Re-read system/controlDict at time " << timeName(t) << ": endTime " << ctrl.endTime
+                 << ", writeInterval " << ctrl.writeInterval << ", maxCo " << ctrl.maxCo << "\n";
+        }
+        catch (const FatalError& e)
+        {
+            warning(std::string(e.what()) + " (system/controlDict changed while running and was not re-read: "
+                    "the run goes on with the settings it had)");
+        }
+    }
+};
+
 class Writer
 {
     std::filesystem::path case_;
@@ -272,7 +315,7 @@ int runCase(const ArgList& args)
     logToStdout(true);   // no data on stdout: the log goes there (twoPhaseSph > log)
     printBanner(args.executable(), args);
 
-    const ControlDict ctrl = ControlDict::read(caseDir);
+    ControlDict ctrl = ControlDict::read(caseDir);   // re-read while running (ControlDictWatcher)
     SphSolver solver = startSolver(caseDir, startDirectory(caseDir, ctrl) / "particles.h5");
     warnStaleTimes(caseDir, solver.time());
     logSetup(solver);
@@ -285,24 +328,29 @@ int runCase(const ArgList& args)
 
     TimeControl time(ctrl, solver.time(), solver.timeIndex());
     Progress progress(solver, ctrl.endTime);
+    ControlDictWatcher watcher(caseDir);
+    // a stop before endTime (a signal, stopAt): the last completed step's state, as at a write
+    const auto stop = [&](const std::string& why, bool write, int status) {
+        if (write) writer.write(solver, false);
+        functions.write();
+        progress.summary();
+        Info << why << " at time " << timeName(solver.time()) << " (step " << solver.timeIndex() << ")"
+             << (write ? ": state written to " + (caseDir / timeName(solver.time())).string()
+                             + "; 'startFrom latestTime' continues from it"
+                       : ": nothing written") << "\n";
+        return status;
+    };
     std::signal(SIGTERM, onStopSignal);
     std::signal(SIGINT, onStopSignal);
     Info << "Starting time loop\n";
     while (time.running(solver.time()))
     {
         if (stopSignal)
-        {
-            // the state of the last completed step, as at a write: restartable with latestTime
-            const int sig = stopSignal;
-            writer.write(solver, false);
-            functions.write();
-            progress.summary();
-            Info << "Stopped by " << (sig == SIGINT ? "SIGINT" : "SIGTERM") << " at time "
-                 << timeName(solver.time()) << " (step " << solver.timeIndex() << "): state written to "
-                 << (caseDir / timeName(solver.time())).string()
-                 << "; 'startFrom latestTime' continues from it\n";
-            return 128 + sig;
-        }
+            return stop(std::string("Stopped by ") + (stopSignal == SIGINT ? "SIGINT" : "SIGTERM"), true,
+                        128 + stopSignal);
+        watcher.update(ctrl, time, solver.time(), solver.timeIndex());
+        if (ctrl.stopAt == StopAt::writeNow) return stop("Stopped by stopAt writeNow", true, 0);
+        if (ctrl.stopAt == StopAt::noWriteNow) return stop("Stopped by stopAt noWriteNow", false, 0);
         const double dt = time.deltaT(solver.time(), solver.timeIndex(),
                                       [&](double maxCo) { return solver.maxDeltaT(maxCo); });
         solver.preSolve();
@@ -318,6 +366,7 @@ int runCase(const ArgList& args)
             writer.write(solver, false);
             functions.write();
             progress.written();
+            if (ctrl.stopAt == StopAt::nextWrite) return stop("Stopped by stopAt nextWrite", true, 0);
         }
         progress.stepped();
     }

@@ -153,6 +153,49 @@ for sig in TERM INT; do
     expect 0 "Reading .*$last/particles.h5" "$bin/twoPhaseSph" -case "$s"
 done
 
+# --- system/controlDict re-read while running (runTimeModifiable, default yes): stopAt writeNow,
+# a broken edit (a warning, the run goes on), a shorter endTime, stopAt noWriteNow
+s=$tmp/modify
+startRun() {   # a run to t = 100 in $s, in the background; waits for its time loop
+    rm -rf "$s"; mkdir -p "$s"
+    cp -r "$c/system" "$c/constant" "$c/0" "$s/"
+    echo 'endTime 100; writeInterval 50; startFrom startTime;' >"$s/system/controlDict.variant"
+    OMP_NUM_THREADS=1 "$bin/twoPhaseSph" -case "$s" >"$s/log" 2>&1 &
+    pid=$!
+    for _ in $(seq 1 100); do grep -q "Starting time loop" "$s/log" && break; sleep 0.1; done
+}
+waitRun() {   # waitRun <expected exit status> <what>
+    local rc=0
+    for _ in $(seq 1 300); do kill -0 "$pid" 2>/dev/null || break; sleep 0.1; done
+    kill -0 "$pid" 2>/dev/null && { kill -9 "$pid"; fail "$2: the run did not stop"; }
+    wait "$pid" || rc=$?
+    [ "$rc" -eq "$1" ] || { tail -5 "$s/log" >&2; fail "$2: exit $rc, expected $1"; }
+}
+startRun
+sleep 0.3
+echo 'stopAt writeNow;' >>"$s/system/controlDict"
+waitRun 0 "stopAt writeNow"
+grep -q "Re-read system/controlDict at time" "$s/log" || fail "stopAt writeNow: no re-read in the log"
+grep -q "Stopped by stopAt writeNow at time .*state written to" "$s/log" || { tail -3 "$s/log" >&2; fail "stopAt writeNow: not stopped with the state written"; }
+[ "$(find "$s" -mindepth 1 -maxdepth 1 -type d -name '[0-9]*' | wc -l)" -eq 2 ] || fail "stopAt writeNow: not one state written"
+startRun
+sleep 0.3
+echo 'endTime;' >>"$s/system/controlDict"        # broken: no value
+sleep 1.5
+kill -0 "$pid" 2>/dev/null || fail "a broken controlDict edit stopped the run"
+grep -q "WARNING: .*controlDict.*not re-read: the run goes on" "$s/log" || { tail -3 "$s/log" >&2; fail "no warning for the broken edit"; }
+sed -i '$d' "$s/system/controlDict"
+echo 'stopAt noWriteNow;' >>"$s/system/controlDict"
+waitRun 0 "stopAt noWriteNow"
+grep -q "Stopped by stopAt noWriteNow at time .*nothing written" "$s/log" || fail "stopAt noWriteNow: not stopped"
+[ "$(find "$s" -mindepth 1 -maxdepth 1 -type d -name '[0-9]*' | wc -l)" -eq 1 ] || fail "stopAt noWriteNow wrote a state"
+startRun
+sleep 0.3
+echo 'endTime 2; writeInterval 1;' >>"$s/system/controlDict"   # ahead of the run's time then
+waitRun 0 "a shorter endTime"
+[ -f "$s/2/particles.h5" ] && [ -f "$s/1/particles.h5" ] || { ls "$s" >&2; fail "a shorter endTime: not ended at 2 with its writes"; }
+[ "$(tail -n 1 "$s/log")" = "End" ] || fail "a shorter endTime: the log does not end with End"
+
 # --- corrupted start states: each a clear error naming the file and the attribute or dataset,
 # exit 1, nothing run (before 2026-12-17: a NaN time ran 0 steps and exited 0, 0 particles ran
 # and wrote, duplicate ids and a phase name not in constant/phaseProperties passed, dx 0 / h NaN
