@@ -15,7 +15,8 @@ Usage
     twoPhaseSph [-case DIR] [-threads N]
 
     Reads   system/controlDict, system/sphSchemes, system/functions (optional),
-            constant/phaseProperties, constant/g,
+            constant/phaseProperties, constant/g, constant/motionProperties
+            (optional: a moving tank, rigid bodies),
             <startTime>/particles.h5 (made by seedParticles and
             makeBoundaryParticles; or a written time with startFrom latestTime)
     Writes  <time>/particles.h5 every write interval (restartable, bitwise),

@@ -30,7 +30,7 @@
       sphDictionary -entry boundary/type system/sphSchemes
       sphDictionary -entry boundary -keywords system/sphSchemes
       sphDictionary -entry endTime -set 2.5 system/controlDict
-      sphDictionary -case tutorials/damBreak/damBreak2D -entry value \
+      sphDictionary -case tutorials/damBreak/zhou1999 -entry value \
           -set '(0 -9.81)' constant/g
 
   Exit status
