@@ -428,6 +428,26 @@ TEST(WaveGauges, DrySubmergedAndTwoPhase)
     EXPECT_EQ(gaugesOf(l, 1).lastValues()[0], 0.5);
 }
 
+// A dry line over a floor reads the floor, not below it: water 0 <= x <= 0.3 on a floor of
+// three wall layers 0 <= x <= 0.5 (their centres at -dx/2 .. -5 dx/2); a gauge at x = 0.4
+// without a y range, whose line then starts at the lowest wall particle (-2.5 dx), reads
+// the floor's surface 0 to rounding, with either scan (before 2026-12-17: -2.5 dx); beyond
+// the floor's end (x = 0.6, no wall within dx) it reads the line's bottom, as before.
+TEST(WaveGauges, DryLineReadsTheFloor)
+{
+    TmpDir tmp("sphProbeTest");
+    SolverData d = emptyData();
+    addWater(d, 0.3, 0.2);
+    addBottomWall(d, 0.5, 0.2);
+    auto l = build("t { type waveGauges; x (0.15 0.4); }"
+                   "b { type waveGauges; x (0.4 0.6); scan fromBottom; }", d, tmp.path);
+    l.execute(d, true);
+    EXPECT_NEAR(gaugesOf(l, 0).lastValues()[0], 0.2, 0.25 * dx) << "wet";
+    EXPECT_NEAR(gaugesOf(l, 0).lastValues()[1], 0.0, 1e-12) << "dry, fromTop";
+    EXPECT_NEAR(gaugesOf(l, 1).lastValues()[0], 0.0, 1e-12) << "dry, fromBottom";
+    EXPECT_NEAR(gaugesOf(l, 1).lastValues()[1], -2.5 * dx, 1e-12) << "no floor under the line";
+}
+
 // scan fromBottom: the top of the column standing on the floor. A lattice
 // column of depth H gives H within dx/4 (the colour crossing refines it;
 // measured 0.001 dx); a blob of

@@ -178,6 +178,23 @@ void verticalExtent(const ParticleSet& p, const ToFrame& toFrame, double support
     yhi += support;
 }
 
+//- A dry line's reading: the floor under it, the top of the wall and body particles within
+//  dx of the line (their centres lie dx/2 inside the solid, so + dx/2), in [y0, y1]; y0
+//  without any (an open bottom). Before 2026-12-17 a dry line read y0, which without a
+//  y range is the lowest wall particle: below the floor (-0.05 m at dx 0.02).
+template<class ToFrame>
+double floorUnder(const ParticleSet& p, const ToFrame& toFrame, double x, double y0, double y1, double dx)
+{
+    double top = -std::numeric_limits<double>::max();
+    for (std::size_t i = 0; i < p.size(); ++i)
+    {
+        if (p.isFluid(i)) continue;
+        const Vector2 r = toFrame(p.x[i], p.y[i]);
+        if (std::abs(r[0] - x) <= dx && r[1] <= y1) top = std::max(top, r[1] + 0.5 * dx);
+    }
+    return top < y0 ? y0 : std::min(top, y1);
+}
+
 } // namespace
 
 void WaveGauges::sample(const SolverData& d)
@@ -207,11 +224,12 @@ void WaveGauges::sample(const SolverData& d)
         {
             const auto& g = gauges_[gi];
             const double y0 = g.autoRange ? ylo : g.ymin, y1 = g.autoRange ? yhi : g.ymax;
-            double elevation = y0;                       // dry line
+            const auto dry = [&] { return floorUnder(p, toFrame, g.x, y0, y1, sc.dx); };
+            double elevation = std::numeric_limits<double>::quiet_NaN();   // dry until found
             if (fromBottom_)
             {
                 const double top = connectedColumnTop(g.x, y0, y1, sc.dx);
-                double e = top <= y0 ? y0 : std::min(top + 0.5 * sc.dx, y1);
+                double e = top <= y0 ? dry() : std::min(top + 0.5 * sc.dx, y1);
                 // a column thick enough for the colour function (whose floor
                 // truncation is gone 2h above y0): refine to its C = 0.5 crossing,
                 // scanned up from below the top particle
@@ -249,7 +267,7 @@ void WaveGauges::sample(const SolverData& d)
                     cPrev = c;
                 }
             }
-            values_[gi] = elevation;
+            values_[gi] = std::isnan(elevation) ? dry() : elevation;
         }
     });
     table_->writeRow(d.info.time, values_);

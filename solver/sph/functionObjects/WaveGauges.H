@@ -33,11 +33,13 @@
   truncates the colour). It ignores what flies above the column (the
   falling jets of a dam break) and sees thin layers down to one particle,
   which the floor-truncated colour function misses. No particle within
-  1.5 dx of ymin gives ymin (dry).
+  1.5 dx of ymin is dry (the floor, below).
 
   The elevation is absolute (the y coordinate of the surface [m]). A dry
-  line (C < 0.5 everywhere) gives ymin; a line submerged up to ymax gives
-  ymax. Without a y range the line spans the particles' vertical extent
+  line (C < 0.5 everywhere; fromBottom: no column) gives the floor under it,
+  the top of the wall and body particles within dx of the line (+ dx/2: the
+  solid's surface), or ymin where there is none; a line submerged up to
+  ymax gives ymax. Without a y range the line spans the particles' vertical extent
   (fluid, walls and bodies) plus the kernel support above it.
 
       gauges
