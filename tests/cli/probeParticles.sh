@@ -132,6 +132,9 @@ check "-probe: hydrostatic p at t=0 is 1962 Pa within 0.98 Pa (got $p0)" near "$
 check "-probe: second time 0.1" near "$t1" 0.1 1e-12
 check "-probe: hydrostatic p at t=0.1 is 2158.2 Pa within 0.98 Pa (got $p1)" near "$p1" 2158.2 0.981
 check "-probe writes no postProcessing" test ! -e "$c/postProcessing"
+run "$app" -case "$c" -probe "(100 0.1)"
+check "a probe far outside every particle: exit 0 (it reads nan)" test "$status" -eq 0
+check "... with a warning naming it" contains "$err" "probe/probeLocations: probe 0 (100 0.1) lies outside every particle"
 
 run "$app" -case "$c" -latestTime -probe "(0.253 0)"
 read -r _ pw <<< "$(grep -v '^#' <<< "$out" | head -n 1)"
