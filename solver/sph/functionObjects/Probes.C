@@ -41,6 +41,32 @@ const std::vector<std::string>& Probes::fieldNames()
 }
 
 
+namespace
+{
+
+//- A point beyond every particle (fluid, walls, bodies) by more than the kernel support reads
+//  nan for ever: a typo or a unit slip, not a dry spot (before 2026-12-17 silently)
+void warnOutsideParticles(const SolverData& d, const Dictionary& dict, const std::string& name,
+                          const std::vector<Vector2>& lab, const std::vector<Vector2>& given)
+{
+    if (d.p.size() == 0) return;
+    const auto& P = d.p;
+    const auto [x0, x1] = std::minmax_element(P.x.begin(), P.x.end());
+    const auto [y0, y1] = std::minmax_element(P.y.begin(), P.y.end());
+    const double m = SamplingScales::of(d).support;
+    for (std::size_t i = 0; i < lab.size(); ++i)
+    {
+        const Vector2 r = lab[i];
+        if (r[0] < *x0 - m || r[0] > *x1 + m || r[1] < *y0 - m || r[1] > *y1 + m)
+            warning(dict.file() + ":" + std::to_string(dict.line()) + ": " + name + "/probeLocations: probe "
+                    + std::to_string(i) + " " + pointText(given[i]) + " lies outside every particle (x "
+                    + formatNumber(*x0) + " .. " + formatNumber(*x1) + ", y " + formatNumber(*y0) + " .. "
+                    + formatNumber(*y1) + " m): it will read nan");
+    }
+}
+
+} // namespace
+
 Probes::Probes(const std::string& name, const Dictionary& dict, const SolverData& d, const SampleOutput& out)
 :   FunctionObjectBase(name, dict, out, {"fields", "probeLocations", "wallProbes", SamplingFrame::key}),
     frame_(SamplingFrame::read(dict, d, out))
@@ -92,24 +118,7 @@ Probes::Probes(const std::string& name, const Dictionary& dict, const SolverData
     anchors_.assign(locations_.size(), Anchor{});
     if (dict.getOrDefault<bool>("wallProbes", false)) attachToWalls(d, dict);
 
-    // a point beyond every particle (fluid, walls, bodies) by more than the kernel support reads
-    // nan for ever: a typo or a unit slip, not a dry spot (before 2026-12-17 silently)
-    if (d.p.size() > 0)
-    {
-        const auto& P = d.p;
-        const auto [x0, x1] = std::minmax_element(P.x.begin(), P.x.end());
-        const auto [y0, y1] = std::minmax_element(P.y.begin(), P.y.end());
-        const double m = SamplingScales::of(d).support;
-        for (std::size_t i = 0; i < locations_.size(); ++i)
-        {
-            const Vector2 r = locations_[i];
-            if (r[0] < *x0 - m || r[0] > *x1 + m || r[1] < *y0 - m || r[1] > *y1 + m)
-                warning(dict.file() + ":" + std::to_string(dict.line()) + ": " + name + "/probeLocations: probe " + std::to_string(i) + " "
-                        + pointText(given_[i]) + " lies outside every particle (x " + formatNumber(*x0) + " .. "
-                        + formatNumber(*x1) + ", y " + formatNumber(*y0) + " .. " + formatNumber(*y1)
-                        + " m): it will read nan");
-        }
-    }
+    warnOutsideParticles(d, dict, name, locations_, given_);
 
     std::vector<std::string> header;
     for (std::size_t i = 0; i < locations_.size(); ++i)
