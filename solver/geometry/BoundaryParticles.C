@@ -1,12 +1,16 @@
 #include "BoundaryParticles.H"
 
+#include "NumberFormat.H"
+
 #include "CaseGeometry.H"
 #include "Error.H"
 #include "ParticleSubsets.H"
 #include "WallLayerGenerator.H"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <ostream>
 
 namespace sph
@@ -76,6 +80,24 @@ std::vector<Polyline> patchLines(const Dictionary& pd, const GmshGeometry& geome
     return lines;
 }
 
+//- A patch spanning less than 2 dx each way (a tank smaller than the spacing, an obstacle
+//  that would be one particle) cannot be resolved: a FatalError naming the sizes (before
+//  2026-12-17 it was made silently)
+void checkResolvable(const Dictionary& pd, const std::vector<Polyline>& lines, double dx)
+{
+    double x0 = std::numeric_limits<double>::max(), y0 = x0, x1 = -x0, y1 = -x0;
+    for (const auto& l : lines)
+        for (const auto& q : l.points)
+        {
+            x0 = std::min(x0, q[0]); x1 = std::max(x1, q[0]);
+            y0 = std::min(y0, q[1]); y1 = std::max(y1, q[1]);
+        }
+    if (x1 < x0 || std::max(x1 - x0, y1 - y0) >= 2.0 * dx) return;
+    pd.fatal("curves", "the patch spans " + formatNumber(x1 - x0) + " x " + formatNumber(y1 - y0)
+                       + " m, less than 2 dx (dx " + formatNumber(dx) + " m) each way: it cannot be resolved "
+                         "with this particle spacing; refine particleSpacing or enlarge the geometry");
+}
+
 //- The wall particles of patch (group) ip at rest: rho0, chi; counts them
 //  per layer in s
 ParticleSet patchParticles(const std::vector<WallParticle>& wp, const Phase& ph, int phase, double dx, std::size_t ip,
@@ -143,6 +165,7 @@ BoundaryResult makeBoundary(const Dictionary& dict, const std::filesystem::path&
         const int phase = phaseIndex(pd, phases, s.phase);
         const FluidSide side = fluidSideFromName(s.fluidSide);
         const std::vector<Polyline> lines = patchLines(pd, geometry, s, side);
+        checkResolvable(pd, lines, dx);
 
         const auto wp = WallLayerGenerator(dx, s.nLayers).generate(lines, side);
         if (wp.empty()) pd.fatal("curves", "no particle could be placed on the solid side of the curves");

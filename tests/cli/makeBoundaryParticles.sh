@@ -81,6 +81,9 @@ patches
     tank { curves (walls); type wall; fluidSide inside; }   // layers: ceil(2 * 1.3) = 3
 }
 DICT
+# a spacing larger than half the tank: the wall cannot be resolved (before 2026-12-17 it passed)
+expect 1 "boundaryDict:[0-9]+: .*curves: the patch spans 1 x 1 m, less than 2 dx \\(dx 0.6 m\\)" \
+    "$bin/makeBoundaryParticles" -case "$c" -dx 0.6
 expect 0 "End" "$bin/makeBoundaryParticles" -case "$c"
 grep -qE "tank +wall +inside +water +3 +636 +204 212 220" "$tmp/out" || { cat "$tmp/out"; fail "summary per layer"; }
 [ ! -s "$tmp/err" ] || fail "makeBoundaryParticles wrote to stderr on a good run (its log goes to stdout)"
