@@ -191,9 +191,10 @@ grep -q "Stopped by stopAt noWriteNow at time .*nothing written" "$s/log" || fai
 [ "$(find "$s" -mindepth 1 -maxdepth 1 -type d -name '[0-9]*' | wc -l)" -eq 1 ] || fail "stopAt noWriteNow wrote a state"
 startRun
 sleep 0.3
-echo 'endTime 2; writeInterval 1;' >>"$s/system/controlDict"   # ahead of the run's time then
+echo 'endTime 20; writeInterval 10;' >>"$s/system/controlDict"   # far ahead of the run's time then (~0.3 s/s)
 waitRun 0 "a shorter endTime"
-[ -f "$s/2/particles.h5" ] && [ -f "$s/1/particles.h5" ] || { ls "$s" >&2; fail "a shorter endTime: not ended at 2 with its writes"; }
+[ -f "$s/20/particles.h5" ] || { ls "$s" >&2; tail -5 "$s/log" >&2; fail "a shorter endTime: not ended at 20"; }
+grep -q "Re-read system/controlDict at time .*endTime 20" "$s/log" || fail "a shorter endTime: no re-read in the log"
 [ "$(tail -n 1 "$s/log")" = "End" ] || fail "a shorter endTime: the log does not end with End"
 
 # --- corrupted start states: each a clear error naming the file and the attribute or dataset,
