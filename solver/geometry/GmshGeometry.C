@@ -1,5 +1,7 @@
 #include "GmshGeometry.H"
 
+#include "GeoScriptCheck.H"
+
 #include "DidYouMean.H"
 
 #include "Error.H"
@@ -12,7 +14,9 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
+#include <iterator>
 #include <cstdlib>
 #include <fstream>
 #include <map>
@@ -26,6 +30,9 @@ namespace sph
 
 namespace
 {
+
+bool scriptCommandsAllowed = false;
+
 
 //- gmsh initialise/finalise around the reading of one file
 struct GmshSession
@@ -402,6 +409,7 @@ GmshGeometry::GmshGeometry(const std::filesystem::path& file, double meshSize, b
 
     static const std::set<std::string> cad{".geo", ".geo_unrolled", ".brep", ".step", ".stp", ".iges", ".igs"};
     const std::string ext = lowerExtension(file);
+    if ((ext == ".geo" || ext == ".geo_unrolled") && !scriptCommandsAllowed) checkGeoScript(file, 0);
     if (cad.count(ext))
         load(file, true, meshSize, verbose);
     else if (ext == ".msh")
@@ -513,6 +521,11 @@ const std::vector<Polyline>& GmshGeometry::curve(const std::string& name) const
                          + (hasSurface(name) ? " ('" + name + "' is a physical surface)" : didYouMean(name, curveNames()))
                          + "; available " + available());
     return it->second;
+}
+
+void GmshGeometry::allowScriptCommands(bool on)
+{
+    scriptCommandsAllowed = on;
 }
 
 } // namespace sph

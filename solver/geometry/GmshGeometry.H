@@ -25,6 +25,14 @@
   surface as the curve "boundary" and all its 1D elements, if any, as the
   curve "all".
 
+  A .geo script (and every file it Includes) is scanned first: gmsh's
+  commands that run programs or write files (SystemCall,
+  NonBlockingSystemCall, OnelabRun, CreateDir, DeleteFile, RenameFile,
+  Save, Print, Printf redirected with > or >>) are refused with a
+  FatalError naming the file and line, unless allowScriptCommands(true)
+  (seedParticles and makeBoundaryParticles -allowGeoCommands): a case from
+  someone else must not run code when it is read.
+
   The geometry must lie in a plane z = const; z is dropped. gmsh is always
   finalised before the constructor returns (the class holds plain data).
   Asking for an unknown name is a FatalError naming the file, the name and
@@ -48,6 +56,9 @@ public:
     //- Load file; meshSize: largest 1D mesh size for CAD input (<= 0: gmsh's
     //  default); verbose: let gmsh print to the terminal
     GmshGeometry(const std::filesystem::path& file, double meshSize, bool verbose = false);
+
+    //- Allow a .geo's commands that run programs or write files (off by default)
+    static void allowScriptCommands(bool on);
 
     const std::filesystem::path& file() const { return file_; }
 

@@ -27,6 +27,17 @@ bool isWord(const std::string& s)
         && std::none_of(s.begin(), s.end(), [](char c) { return std::isspace(static_cast<unsigned char>(c)); });
 }
 
+//- A name that becomes one path component under postProcessing/: letters, digits and
+//  _ - + . only, not starting with '.' (no '/', no "..", no absolute path: a case must
+//  not write outside itself; before 2026-12-17 "../../x" and "/tmp/x" did)
+bool isPathWord(const std::string& s)
+{
+    return !s.empty() && s.size() <= 200 && s[0] != '.'
+        && std::all_of(s.begin(), s.end(), [](char c) {
+               return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '+' || c == '.';
+           });
+}
+
 void appendPadded(std::string& line, const char* text, std::size_t width, bool last)
 {
     const std::size_t before = line.size();
@@ -71,8 +82,11 @@ PostProcessingFile::PostProcessingFile(const fs::path& caseDir, const std::strin
                                        std::vector<std::string> headerLines, std::vector<std::string> columnNames,
                                        const std::string& writer, bool overwrite)
 {
-    if (!isWord(functionName)) throw FatalError("postProcessing: invalid function name '" + functionName + "'");
-    if (!isWord(fileName)) throw FatalError("postProcessing/" + functionName + ": invalid file name '" + fileName + "'");
+    if (!isPathWord(functionName))
+        throw FatalError("postProcessing: invalid function name '" + functionName.substr(0, 80)
+                         + "' (letters, digits, _ - + . only, not starting with '.')");
+    if (!isPathWord(fileName))
+        throw FatalError("postProcessing/" + functionName + ": invalid file name '" + fileName.substr(0, 80) + "'");
     const fs::path dir = caseDir / "postProcessing" / functionName / timeName(startTime);
     path_ = dir / fileName;
     for (const auto& c : columnNames)

@@ -215,6 +215,18 @@ pRow="$(awk '/^# wallPressure p/ { b = 1; next } b && !/^#/ { print; exit }' <<<
 read -r _ ps _ <<< "$pRow"
 check "-stdout p matches -probe ($ps)" near "$ps" "$p0" 1e-6
 
+# a function object's name is a directory under postProcessing/: a name that would leave the
+# case (.., an absolute path, a slash) is refused before anything is written (before 2026-12-17
+# "../../../x" wrote /x/<time>/, "/tmp/x" wrote /tmp/x/)
+for bad in '"../../escaped"' '"/tmp/sphAbsoluteEscape'"$$"'"' '"sub/dir"' '".hidden"'; do
+    printf '%s { type energy; }\n' "$bad" >"$tmp/badName"
+    run "$app" -case "$c" -dict "$tmp/badName"
+    check "function object name $bad: exit 1" test "$status" -eq 1
+    check "... names the file, line and rule" contains "$err" "badName:1: "
+    check "... says why" contains "$err" "names its directory postProcessing/<name>"
+done
+check "nothing was written outside the case" bash -c "[ ! -e '$tmp/escaped' ] && [ ! -e /tmp/sphAbsoluteEscape$$ ]"
+
 run "$app" -case "$c" -func nothing
 check "unknown -func exits 1" test "$status" -eq 1
 check "unknown -func lists the functions" contains "$err" "wallPressure gauges energy front"

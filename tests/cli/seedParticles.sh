@@ -46,6 +46,29 @@ expect 1 "seedDict:1: .*link.geo is a symbolic link to ../../../nowhere/tank.geo
     "$bin/seedParticles" -case "$c"
 rm "$c/constant/geometry/link.geo"
 
+# a geometry script that would run a program or write a file when read (gmsh's SystemCall,
+# Save, Printf > file), also in an Included file: refused naming the file and line, and the
+# command never runs (before 2026-12-17 SystemCall ran while seedParticles read the case);
+# comments and strings do not count; -allowGeoCommands lets a trusted file do it
+mark=$tmp/geoCommandRan
+printf 'geometry "constant/geometry/evil.geo";\nregions { water { surface water; phase water; } }\n' >"$c/system/seedDict"
+cp "$c/constant/geometry/tank.geo" "$c/constant/geometry/evil.geo"
+printf '// SystemCall "x"; in a comment\nPrintf("SystemCall in a string, 1 > 0");\nInclude "more.geo";\n' >>"$c/constant/geometry/evil.geo"
+evilLines=$(wc -l <"$c/constant/geometry/evil.geo")
+printf '\n\nSystemCall "touch %s";\n' "$mark" >"$c/constant/geometry/more.geo"
+expect 1 "more.geo:3: SystemCall: a geometry script must not run programs or write files.*-allowGeoCommands" \
+    "$bin/seedParticles" -case "$c"
+[ ! -e "$mark" ] || fail "the SystemCall ran"
+printf 'Printf("x") >> "%s";\n' "$mark" >"$c/constant/geometry/more.geo"
+expect 1 "more.geo:1: Printf redirected to a file" "$bin/seedParticles" -case "$c"
+printf 'Save "%s";\n' "$mark" >"$c/constant/geometry/more.geo"
+expect 1 "more.geo:1: Save:" "$bin/seedParticles" -case "$c"
+[ ! -e "$mark" ] || fail "a refused command ran"
+printf 'SystemCall "touch %s";\n' "$mark" >"$c/constant/geometry/more.geo"
+expect 0 "End" "$bin/seedParticles" -case "$c" -allowGeoCommands
+[ -e "$mark" ] || fail "-allowGeoCommands did not let the trusted file run its SystemCall"
+[ "$evilLines" -gt 3 ] || fail "evil.geo was not written"
+
 cat >"$c/system/seedDict" <<'DICT'
 geometry "constant/geometry/tank.geo";
 regions

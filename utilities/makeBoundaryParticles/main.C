@@ -23,6 +23,7 @@ Description
 Usage
     makeBoundaryParticles [-case DIR] [-dx VALUE] [-dict FILE]
                           [-removeOverlap] [-verbose]
+                          [-allowGeoCommands]
 
     -dx VALUE       particle spacing [m] instead of particleSpacing of
                     system/sphSchemes
@@ -31,6 +32,10 @@ Usage
     -removeOverlap  delete fluid particles closer than dx/2 to a wall
                     particle
     -verbose        let gmsh print its messages
+    -allowGeoCommands
+                    let the .geo script run programs or write files (gmsh's
+                    SystemCall, Save, Print, ...): refused without it, so that reading a
+                    case from someone else runs no code; trusted files only
 
     Exit status: 0 success, 1 fatal error (missing or bad dictionary,
     unknown curve, fluidSide inside/outside on an open curve), 2 bad
@@ -71,6 +76,7 @@ Examples
 #include "BoundaryParticles.H"
 #include "Dictionary.H"
 #include "Error.H"
+#include "GmshGeometry.H"
 #include "Log.H"
 #include "ParticleSubsets.H"
 #include "PhaseProperties.H"
@@ -87,9 +93,11 @@ int main(int argc, char** argv)
         {{"dx", "VALUE", "particle spacing [m] (overrides particleSpacing of system/sphSchemes)"},
          {"dict", "FILE", "boundary dictionary (default system/boundaryDict)"},
          {"removeOverlap", "", "delete fluid particles closer than dx/2 to a wall particle"},
-         {"verbose", "", "let gmsh print its messages"}},
+         {"verbose", "", "let gmsh print its messages"},
+         {"allowGeoCommands", "", "let the .geo run programs or write files (SystemCall, Save, ...): trusted files only"}},
         [](const ArgList& args) {
             logToStdout(true);   // no data on stdout: the log goes there
+            GmshGeometry::allowScriptCommands(args.found("allowGeoCommands"));
             printBanner(args.executable(), args);
             const auto& caseDir = args.caseDir();
 

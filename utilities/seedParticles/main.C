@@ -22,13 +22,17 @@ Description
     summary (particles, mass and area per region) goes to the log (stdout).
 
 Usage
-    seedParticles [-case DIR] [-dx VALUE] [-dict FILE] [-verbose]
+    seedParticles [-case DIR] [-dx VALUE] [-dict FILE] [-verbose] [-allowGeoCommands]
 
     -dx VALUE   particle spacing [m] instead of particleSpacing of
                 system/sphSchemes (h = hByDx * dx follows)
     -dict FILE  seeding dictionary instead of system/seedDict (relative
                 to the case)
     -verbose    let gmsh print its messages
+    -allowGeoCommands
+                let the .geo script run programs or write files (gmsh's SystemCall,
+                Save, Print, ...): refused without it, so that reading a case from
+                someone else runs no code; trusted files only
 
     Exit status: 0 success, 1 fatal error (missing or bad dictionary,
     unknown surface or phase, overlapping regions), 2 bad command line.
@@ -67,6 +71,7 @@ Examples
 #include "ArgList.H"
 #include "Dictionary.H"
 #include "Error.H"
+#include "GmshGeometry.H"
 #include "FluidSeeding.H"
 #include "Log.H"
 #include "ParticleSubsets.H"
@@ -83,9 +88,11 @@ int main(int argc, char** argv)
     return runApplication(argc, argv, applicationUsage,
         {{"dx", "VALUE", "particle spacing [m] (overrides particleSpacing of system/sphSchemes)"},
          {"dict", "FILE", "seeding dictionary (default system/seedDict)"},
-         {"verbose", "", "let gmsh print its messages"}},
+         {"verbose", "", "let gmsh print its messages"},
+         {"allowGeoCommands", "", "let the .geo run programs or write files (SystemCall, Save, ...): trusted files only"}},
         [](const ArgList& args) {
             logToStdout(true);   // no data on stdout: the log goes there
+            GmshGeometry::allowScriptCommands(args.found("allowGeoCommands"));
             printBanner(args.executable(), args);
             const auto& caseDir = args.caseDir();
 

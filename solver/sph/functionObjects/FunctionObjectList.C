@@ -11,6 +11,7 @@
 #include "WaveGauges.H"
 
 #include <algorithm>
+#include <cctype>
 
 namespace sph
 {
@@ -85,6 +86,15 @@ FunctionObjectList FunctionObjectList::fromDictionary(const Dictionary& function
     const auto keys = functions.keys();
     for (const auto& key : keys)
     {
+        // the name is a directory under postProcessing/: one safe path component
+        const bool safe = !key.empty() && key.size() <= 200 && key[0] != '.'
+                       && std::all_of(key.begin(), key.end(), [](char c) {
+                              return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '+'
+                                  || c == '.';
+                          });
+        if (!safe)
+            functions.fatal(key, "a function object's name names its directory postProcessing/<name>: letters, "
+                                 "digits, _ - + . only, not starting with '.' (no '/', no '..')");
         if (!functions.isDict(key))
             functions.fatal(key, "expected a function object sub-dictionary, e.g. '" + key
                                  + " { type probes; fields (p); probeLocations ((0 0)); }'");
