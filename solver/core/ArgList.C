@@ -248,7 +248,7 @@ int runApplication(int argc, char** argv, const std::string& usage, std::vector<
     {
         Info.flush();
         std::cout.flush();
-        std::cerr << exe << ": " << e.what() << "\n\nOptions:\n" << table(specs)
+        std::cerr << exe << ": " << printableMessage(e.what()) << "\n\nOptions:\n" << table(specs)
                   << "\nRun '" << exe << " -help' for the full usage.\n";
         return 2;
     }
@@ -256,14 +256,14 @@ int runApplication(int argc, char** argv, const std::string& usage, std::vector<
     {
         Info.flush();   // the log (stdout) before the error (stderr): in order in a log file of both
         std::cout.flush();
-        std::cerr << "\n--> FATAL ERROR: " << e.what() << "\n" << std::flush;
+        std::cerr << "\n--> FATAL ERROR: " << printableMessage(e.what()) << "\n" << std::flush;
         return 1;
     }
     catch (const std::exception& e)
     {
         Info.flush();
         std::cout.flush();
-        std::cerr << "\n--> FATAL ERROR: " << e.what() << "\n" << std::flush;
+        std::cerr << "\n--> FATAL ERROR: " << printableMessage(e.what()) << "\n" << std::flush;
         return 1;
     }
 }

@@ -234,6 +234,9 @@ std::size_t DictionaryParser::parseEntries(Lexer& lx, Dictionary& d, const Lexer
             child->file_ = lx.file();
             child->line_ = t.line;
             child->scope_ = childScope(d, t.text);
+            // nesting is recursion here: bounded (100,000 levels overflowed the stack before 2026-12-17)
+            if (scopes_.size() >= 100)
+                lx.error(t.line, "sub-dictionaries nested more than 100 deep: not a case dictionary");
             scopes_.push_back(child.get());
             const std::size_t close = parseEntries(lx, *child, &v);
             scopes_.pop_back();

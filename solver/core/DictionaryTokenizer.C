@@ -110,6 +110,14 @@ std::string readFileText(const fs::path& file, const std::string& shown, const s
     std::error_code ec;
     if (fs::is_directory(file, ec))
         throw FatalError(where + shown + ": cannot open file (it is a directory)");
+    // a device or a pipe (#include "/dev/zero" read until memory ran out before 2026-12-17), or a
+    // file far larger than any dictionary
+    if (fs::exists(file, ec) && !fs::is_regular_file(file, ec))
+        throw FatalError(where + shown + ": not a regular file (a device, pipe or socket): not read");
+    constexpr std::uintmax_t maxSize = 16u << 20;
+    if (fs::exists(file, ec) && fs::file_size(file, ec) > maxSize)
+        throw FatalError(where + shown + ": " + std::to_string(fs::file_size(file, ec) >> 20)
+                         + " MB, more than a dictionary's 16 MB: not read");
     std::ifstream in(file, std::ios::binary);
     if (!in)
         throw FatalError(where + shown + ": cannot open file"

@@ -28,8 +28,14 @@ inline std::ostream Info(std::cerr.rdbuf());
 //  without data on stdout calls it at its start
 void logToStdout(bool on);
 
-//- Print "--> WARNING: <message>" to the log
+//- Print "--> WARNING: <message>" to the log (as printableMessage)
 void warning(const std::string& message);
+
+//- A message fit for a terminal: control characters other than newline and
+//  tab as '?', and at most about 2,000 characters (the start and the end
+//  kept): messages quote what they read, which may be binary garbage or a
+//  100,000-character key
+std::string printableMessage(const std::string& message);
 
 //- The toolkit version, "0.1.0"
 const char* version();

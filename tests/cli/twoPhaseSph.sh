@@ -49,6 +49,20 @@ echo 'maxDeltaT 1' >>"$c/system/controlDict"
 line=$(wc -l <"$c/system/controlDict")
 expect 1 "system/controlDict:$line: .*maxDeltaT.*';'" "$bin/twoPhaseSph" -case "$c"
 
+# dictionaries a case must not be able to crash or hang the reader with (before 2026-12-17: 100,000
+# nested sub-dictionaries overflowed the stack, #include "/dev/zero" read until memory ran out, and
+# a 100,000-character key was echoed in full)
+cp "$tmp/controlDict.orig" "$c/system/controlDict"
+"$py" -c "import sys; sys.stdout.write('deep ' + '{ a '*100000 + '}'*100000 + '\n')" >>"$c/system/controlDict"
+expect 1 "controlDict:[0-9]+: .*nested more than 100 deep" timeout 60 "$bin/twoPhaseSph" -case "$c"
+cp "$tmp/controlDict.orig" "$c/system/controlDict"
+echo '#include "/dev/zero"' >>"$c/system/controlDict"
+expect 1 "/dev/zero: not a regular file" timeout 60 "$bin/twoPhaseSph" -case "$c"
+cp "$tmp/controlDict.orig" "$c/system/controlDict"
+"$py" -c "import sys; sys.stdout.write('k' * 100000 + ' 1;\n')" >>"$c/system/controlDict"
+expect 1 "characters left out.*unknown key" "$bin/twoPhaseSph" -case "$c"
+[ "$(wc -c <"$tmp/err")" -lt 3000 ] || fail "a 100,000-character key is echoed in full ($(wc -c <"$tmp/err") bytes)"
+
 # OpenFOAM's functions inside controlDict: an error naming system/functions
 cp "$tmp/controlDict.orig" "$c/system/controlDict"
 printf 'functions\n{\n    p { type probes; fields (p); probeLocations ((0.5 0.1)); }\n}\n' >>"$c/system/controlDict"
