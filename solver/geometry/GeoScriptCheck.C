@@ -34,8 +34,9 @@ void checkGeoScript(const std::filesystem::path& file, int depth)
     const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     int line = 1;
     std::string prev;          // the previous identifier
-    int printfDepth = -1;      // parenthesis depth after Printf; 0: its ')' closed
     int parens = 0;
+    int printfParens = -1;     // the parenthesis depth at a Printf until its ')' closes
+    bool printfClosed = false; // after Printf(...) of this statement: a '>' redirects it
     const auto refuse = [&](const std::string& what) {
         throw FatalError(file.string() + ":" + std::to_string(line) + ": " + what
                          + ": a geometry script must not run programs or write files when a case is read "
@@ -77,14 +78,14 @@ void checkGeoScript(const std::filesystem::path& file, int depth)
             std::string w;
             while (i < text.size() && (std::isalnum(static_cast<unsigned char>(text[i])) || text[i] == '_')) w += text[i++];
             if (isUnsafeCommand(w)) refuse(w);
-            if (w == "Printf") printfDepth = parens;
+            if (w == "Printf") printfParens = parens;
             prev = w;
             continue;
         }
         if (c == '(') ++parens;
-        if (c == ')') { --parens; if (printfDepth >= 0 && parens == printfDepth) printfDepth = -2 - parens; }
-        if (c == '>' && printfDepth <= -2) refuse("Printf redirected to a file (> or >>)");
-        if (c == ';') printfDepth = -1;
+        if (c == ')' && --parens == printfParens && printfParens >= 0) { printfClosed = true; printfParens = -1; }
+        if (c == '>' && printfClosed) refuse("Printf redirected to a file (> or >>)");
+        if (c == ';') { printfClosed = false; printfParens = -1; }
         if (!std::isspace(static_cast<unsigned char>(c))) { if (c != '(' && c != ')') prev.clear(); }
         ++i;
     }

@@ -27,17 +27,6 @@ bool isWord(const std::string& s)
         && std::none_of(s.begin(), s.end(), [](char c) { return std::isspace(static_cast<unsigned char>(c)); });
 }
 
-//- A name that becomes one path component under postProcessing/: letters, digits and
-//  _ - + . only, not starting with '.' (no '/', no "..", no absolute path: a case must
-//  not write outside itself; before 2026-12-17 "../../x" and "/tmp/x" did)
-bool isPathWord(const std::string& s)
-{
-    return !s.empty() && s.size() <= 200 && s[0] != '.'
-        && std::all_of(s.begin(), s.end(), [](char c) {
-               return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '+' || c == '.';
-           });
-}
-
 void appendPadded(std::string& line, const char* text, std::size_t width, bool last)
 {
     const std::size_t before = line.size();
@@ -66,6 +55,17 @@ std::vector<std::string> splitLines(const std::string& s)
 
 } // namespace
 
+//- A name that becomes one path component under postProcessing/: letters, digits and
+//  _ - + . only, not starting with '.' (no '/', no "..", no absolute path: a case must
+//  not write outside itself; before 2026-12-17 "../../x" and "/tmp/x" did)
+bool isPathWord(const std::string& s)
+{
+    return !s.empty() && s.size() <= 200 && s[0] != '.'
+        && std::all_of(s.begin(), s.end(), [](char c) {
+               return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '+' || c == '.';
+           });
+}
+
 std::vector<std::string> splitWords(const std::string& s)
 {
     std::vector<std::string> out;
@@ -74,7 +74,6 @@ std::vector<std::string> splitWords(const std::string& s)
     while (is >> w) out.push_back(w);
     return out;
 }
-
 
 
 PostProcessingFile::PostProcessingFile(const fs::path& caseDir, const std::string& functionName,

@@ -43,6 +43,11 @@ namespace sph
 //- The white-space separated words of a line (columns of a postProcessing row)
 std::vector<std::string> splitWords(const std::string& line);
 
+//- A name that becomes one path component under postProcessing/ (a function
+//  object's name, a file name): letters, digits and _ - + . only, not starting
+//  with '.', at most 200 characters, so that a case cannot write outside itself
+bool isPathWord(const std::string& s);
+
 class PostProcessingFile
 {
 public:

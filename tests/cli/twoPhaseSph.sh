@@ -146,14 +146,17 @@ expect 0 "WARNING: .*stale: 2 time directories after the start time 0 \\(0.025 0
 
 # --- SIGTERM (a batch system's limit) and SIGINT (Ctrl-C): the step finishes, the state is written,
 # exit 128 + signal, and startFrom latestTime continues from it (before 2026-12-17 nothing was written)
-for sig in TERM INT; do
-    s=$tmp/sig$sig
+startRun() {   # a run to t = 100 in $s, in the background; waits for its time loop
     rm -rf "$s"; mkdir -p "$s"
     cp -r "$c/system" "$c/constant" "$c/0" "$s/"
     echo 'endTime 100; writeInterval 50; startFrom startTime;' >"$s/system/controlDict.variant"
     OMP_NUM_THREADS=1 "$bin/twoPhaseSph" -case "$s" >"$s/log" 2>&1 &
     pid=$!
     for _ in $(seq 1 100); do grep -q "Starting time loop" "$s/log" && break; sleep 0.1; done
+}
+for sig in TERM INT; do
+    s=$tmp/sig$sig
+    startRun
     sleep 0.5
     kill -"$sig" "$pid"
     rc=0; wait "$pid" || rc=$?
@@ -170,14 +173,6 @@ done
 # --- system/controlDict re-read while running (runTimeModifiable, default yes): stopAt writeNow,
 # a broken edit (a warning, the run goes on), a shorter endTime, stopAt noWriteNow
 s=$tmp/modify
-startRun() {   # a run to t = 100 in $s, in the background; waits for its time loop
-    rm -rf "$s"; mkdir -p "$s"
-    cp -r "$c/system" "$c/constant" "$c/0" "$s/"
-    echo 'endTime 100; writeInterval 50; startFrom startTime;' >"$s/system/controlDict.variant"
-    OMP_NUM_THREADS=1 "$bin/twoPhaseSph" -case "$s" >"$s/log" 2>&1 &
-    pid=$!
-    for _ in $(seq 1 100); do grep -q "Starting time loop" "$s/log" && break; sleep 0.1; done
-}
 waitRun() {   # waitRun <expected exit status> <what>
     local rc=0
     for _ in $(seq 1 300); do kill -0 "$pid" 2>/dev/null || break; sleep 0.1; done

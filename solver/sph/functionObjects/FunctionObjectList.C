@@ -7,11 +7,11 @@
 #include "Forces.H"
 #include "Interface.H"
 #include "Log.H"
+#include "PostProcessingFile.H"
 #include "Probes.H"
 #include "WaveGauges.H"
 
 #include <algorithm>
-#include <cctype>
 
 namespace sph
 {
@@ -87,12 +87,7 @@ FunctionObjectList FunctionObjectList::fromDictionary(const Dictionary& function
     for (const auto& key : keys)
     {
         // the name is a directory under postProcessing/: one safe path component
-        const bool safe = !key.empty() && key.size() <= 200 && key[0] != '.'
-                       && std::all_of(key.begin(), key.end(), [](char c) {
-                              return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '+'
-                                  || c == '.';
-                          });
-        if (!safe)
+        if (!isPathWord(key))
             functions.fatal(key, "a function object's name names its directory postProcessing/<name>: letters, "
                                  "digits, _ - + . only, not starting with '.' (no '/', no '..')");
         if (!functions.isDict(key))
