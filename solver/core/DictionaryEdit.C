@@ -10,6 +10,8 @@
 \*---------------------------------------------------------------------------*/
 #include "DictionaryParser.H"
 
+#include "AtomicFile.H"
+
 #include <algorithm>
 #include <cctype>
 #include <fstream>
@@ -135,22 +137,10 @@ std::string insertionText(const std::vector<std::string>& parts, std::size_t k, 
 //  file, then renamed over it, so that readers never see half a file
 void replaceFile(const fs::path& file, const std::string& shown, const std::string& out)
 {
-    const fs::path tmp = fs::path(file.string() + ".tmp");
-    {
-        std::ofstream o(tmp, std::ios::binary | std::ios::trunc);
-        if (!o) throw FatalError(shown + ": cannot write '" + displayName(tmp) + "'");
-        o << out;
-        o.close();
-        if (!o) throw FatalError(shown + ": error writing '" + displayName(tmp) + "'");
-    }
     std::error_code ec;
-    fs::permissions(tmp, fs::status(file, ec).permissions(), ec);
-    fs::rename(tmp, file, ec);
-    if (ec)
-    {
-        fs::remove(tmp, ec);
-        throw FatalError(shown + ": cannot replace file: " + ec.message());
-    }
+    const auto st = fs::status(file, ec);
+    writeFileAtomically(file, out.data(), out.size(), shown,
+                        ec ? std::nullopt : std::optional<fs::perms>(st.permissions()));
 }
 
 } // namespace

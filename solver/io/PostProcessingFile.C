@@ -1,5 +1,7 @@
 #include "PostProcessingFile.H"
 
+#include "AtomicFile.H"
+
 #include "NumberFormat.H"
 
 #include "Error.H"
@@ -257,25 +259,8 @@ void writeValidationLine(const fs::path& caseDir, const std::vector<std::pair<st
     fs::create_directories(dir, ec);
     if (ec) throw FatalError(dir.string() + ": cannot create directory: " + ec.message());
 
-    fs::path tmp = file;
-    tmp += ".tmp";
-    {
-        std::ofstream os(tmp, std::ios::out | std::ios::trunc);
-        os << keys << '\n' << values << '\n';
-        os.close();
-        if (!os)
-        {
-            fs::remove(tmp, ec);
-            throw FatalError(file.string() + ": cannot write");
-        }
-    }
-    fs::rename(tmp, file, ec);
-    if (ec)
-    {
-        std::error_code ec2;
-        fs::remove(tmp, ec2);
-        throw FatalError(file.string() + ": cannot rename '" + tmp.string() + "' to it: " + ec.message());
-    }
+    const std::string text = keys + '\n' + values + '\n';
+    writeFileAtomically(file, text.data(), text.size());
 }
 
 } // namespace sph

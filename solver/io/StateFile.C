@@ -1,5 +1,6 @@
 #include "StateFile.H"
 
+#include "AtomicFile.H"
 #include "Error.H"
 
 #include <hdf5.h>
@@ -184,8 +185,13 @@ void writeDataset(const std::filesystem::path& file, hid_t group, const char* na
         fail(file, std::string("cannot write dataset /particles/") + name);
 }
 
-void writeFile(const std::filesystem::path& tmp, const std::filesystem::path& file,
-               const ParticleSet& p, const StateInfo& info)
+//- The state as the bytes of an HDF5 file. HDF5 builds it in memory (the
+//  core driver without a backing store) and never touches the disk: the
+//  bytes are written by writeFileAtomically, so a full disk is one clear
+//  error. (Written through HDF5's own file driver, a failed flush left the
+//  file open in the library, whose exit handler then crashed with SIGSEGV
+//  after our error message: issue 15.)
+std::vector<unsigned char> fileImage(const std::filesystem::path& file, const ParticleSet& p, const StateInfo& info)
 {
     const std::size_t n = p.size();
     p.forEachReal([&](const char* name, const auto& a) {
@@ -199,8 +205,12 @@ void writeFile(const std::filesystem::path& tmp, const std::filesystem::path& fi
                              + " values, x has " + std::to_string(n));
     });
 
-    H5Id f(H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose);
-    if (!f.valid()) fail(file, "cannot create '" + tmp.string() + "'");
+    H5Id fapl(H5Pcreate(H5P_FILE_ACCESS), H5Pclose);
+    const std::size_t increment = std::max<std::size_t>(std::size_t(1) << 20, 64 * n);
+    if (!fapl.valid() || H5Pset_fapl_core(fapl, increment, 0) < 0)
+        fail(file, "cannot set up HDF5's in-memory file driver");
+    H5Id f(H5Fcreate(file.filename().c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl), H5Fclose);
+    if (!f.valid()) fail(file, "cannot create an HDF5 file in memory");
 
     writeStringAttr(file, f, "format", stateFileFormat);
     writeScalarAttr(file, f, "nParticles", static_cast<std::int64_t>(n));
@@ -234,7 +244,13 @@ void writeFile(const std::filesystem::path& tmp, const std::filesystem::path& fi
         p.forEachReal([&](const char* name, const auto& a) { writeDataset(file, g, name, a); });
         p.forEachInt([&](const char* name, const auto& a) { writeDataset(file, g, name, a); });
     }
-    if (!f.close()) fail(file, "cannot close '" + tmp.string() + "' (disk full?)");
+    if (H5Fflush(f, H5F_SCOPE_GLOBAL) < 0) fail(file, "cannot flush the HDF5 file in memory");
+    const ssize_t size = H5Fget_file_image(f, nullptr, 0);
+    if (size <= 0) fail(file, "cannot get the HDF5 file image");
+    std::vector<unsigned char> image(static_cast<std::size_t>(size));
+    if (H5Fget_file_image(f, image.data(), image.size()) != size) fail(file, "cannot copy the HDF5 file image");
+    if (!f.close()) fail(file, "cannot close the HDF5 file in memory");
+    return image;
 }
 
 // ---------------------------------------------------------------- reading
@@ -347,28 +363,12 @@ void readDataset(const std::filesystem::path& file, hid_t group, const char* nam
 
 void writeState(const std::filesystem::path& file, const ParticleSet& p, const StateInfo& info)
 {
-    namespace fs = std::filesystem;
-    H5Quiet quiet;
-    fs::path tmp = file;
-    tmp += ".tmp";
-    try
+    std::vector<unsigned char> image;
     {
-        writeFile(tmp, file, p, info);
+        H5Quiet quiet;
+        image = fileImage(file, p, info);
     }
-    catch (...)
-    {
-        std::error_code ec;
-        fs::remove(tmp, ec);
-        throw;
-    }
-    std::error_code ec;
-    fs::rename(tmp, file, ec);
-    if (ec)
-    {
-        std::error_code ec2;
-        fs::remove(tmp, ec2);
-        throw FatalError(file.string() + ": cannot rename '" + tmp.string() + "' to it: " + ec.message());
-    }
+    writeFileAtomically(file, image.data(), image.size());
 }
 
 

@@ -42,8 +42,10 @@
       names = list(f.attrs["phaseNames"])
 
   Datasets are stored contiguous and uncompressed (fast, bitwise exact).
-  Writing is atomic: the file is written to "<file>.tmp" and renamed over
-  <file>, so a killed run never leaves a torn state file.
+  Writing is atomic: HDF5 builds the file in memory, the bytes go to
+  "<file>.tmp", are fsync'ed and renamed over <file> (AtomicFile.H), so a
+  killed run or a power cut never leaves a torn state file, and a full disk
+  is a FatalError naming the file and the reason (the old file stays).
 
   Reading converts stored numeric types to the native ones (files written by
   h5py with other integer widths are accepted); strings may be variable- or

@@ -1,5 +1,6 @@
 #include "VtkWriter.H"
 
+#include "AtomicFile.H"
 #include "NumberFormat.H"
 
 #include "Error.H"
@@ -11,6 +12,7 @@
 #include <vtkIdTypeArray.h>
 #include <vtkIntArray.h>
 #include <vtkNew.h>
+#include <vtkObject.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
@@ -36,25 +38,6 @@ namespace
 
 namespace fs = std::filesystem;
 
-fs::path tmpName(const fs::path& file)
-{
-    fs::path t = file;
-    t += ".tmp";
-    return t;
-}
-
-void renameOver(const fs::path& tmp, const fs::path& file)
-{
-    std::error_code ec;
-    fs::rename(tmp, file, ec);
-    if (ec)
-    {
-        std::error_code ec2;
-        fs::remove(tmp, ec2);
-        throw FatalError(file.string() + ": cannot rename '" + tmp.string() + "' to it: " + ec.message());
-    }
-}
-
 //- Write a VTK data object with an XML writer W (binary appended, zlib, 64-bit
 //  headers) atomically; with a time, as field data "TimeValue"
 template<class W, class Data>
@@ -73,7 +56,9 @@ void writeXml(const fs::path& file, Data& data, std::optional<double> time)
     if (!fs::is_directory(dir, dirEc))
         throw FatalError(file.string() + ": cannot write VTK file: directory '" + dir.string() + "' does not exist");
 
-    const fs::path tmp = tmpName(file);
+    const fs::path tmp = temporaryName(file);
+    std::error_code rmEc;
+    fs::remove(tmp, rmEc);   // a leftover or a planted link: never written through
     vtkNew<W> writer;
     writer->SetFileName(tmp.c_str());
     writer->SetInputData(data);
@@ -82,12 +67,30 @@ void writeXml(const fs::path& file, Data& data, std::optional<double> time)
     writer->SetHeaderTypeToUInt64();
     writer->SetCompressorTypeToZLib();
     writer->SetCompressionLevel(1);
-    if (writer->Write() != 1 || writer->GetErrorCode() != 0)
+    // VTK's own report of a failed write is a 30-line pipeline dump on stderr;
+    // the FatalError below says it in one line
+    const int warnings = vtkObject::GetGlobalWarningDisplay();
+    vtkObject::GlobalWarningDisplayOff();
+    const int written = writer->Write();
+    vtkObject::SetGlobalWarningDisplay(warnings);
+    if (written != 1 || writer->GetErrorCode() != 0)
     {
-        const char* why = vtkErrorCode::GetStringFromErrorCode(writer->GetErrorCode());
+        const unsigned long code = writer->GetErrorCode();
+        std::string why = vtkErrorCode::GetStringFromErrorCode(code);
+        if (code == vtkErrorCode::OutOfDiskSpaceError) why += ": disk full?";
         std::error_code ec;
         fs::remove(tmp, ec);
-        throw FatalError(file.string() + ": cannot write VTK file" + (why && *why ? std::string(" (") + why + ")" : ""));
+        throw FatalError(file.string() + ": cannot write VTK file" + (why.empty() ? "" : " (" + why + ")"));
+    }
+    try
+    {
+        syncFile(tmp, file);
+    }
+    catch (...)
+    {
+        std::error_code ec;
+        fs::remove(tmp, ec);
+        throw;
     }
     renameOver(tmp, file);
 }
@@ -450,19 +453,7 @@ void writeVtkSeries(const fs::path& seriesFile, const std::vector<VtkSeriesEntry
     }
     out += "  ]\n}\n";
 
-    const fs::path tmp = tmpName(seriesFile);
-    {
-        std::ofstream os(tmp, std::ios::binary | std::ios::trunc);
-        os << out;
-        os.close();
-        if (!os)
-        {
-            std::error_code ec;
-            fs::remove(tmp, ec);
-            throw FatalError(seriesFile.string() + ": cannot write ParaView series file");
-        }
-    }
-    renameOver(tmp, seriesFile);
+    writeFileAtomically(seriesFile, out.data(), out.size());
 }
 
 

@@ -120,8 +120,19 @@ public:
         lastStep_ = s.timeIndex();
         if (!isStart)
         {
-            std::filesystem::create_directories(case_ / tn);
-            writeState(case_ / tn / "particles.h5", s.particles(), s.info());
+            const bool created = std::filesystem::create_directories(case_ / tn);
+            try
+            {
+                writeState(case_ / tn / "particles.h5", s.particles(), s.info());
+            }
+            catch (...)
+            {
+                // a failed write (disk full) leaves no empty time directory for
+                // latestTime to pick up
+                std::error_code ec;
+                if (created) std::filesystem::remove(case_ / tn, ec);
+                throw;
+            }
             written_.push_back(tn);
             if (ctrl_.purgeWrite > 0 && static_cast<int>(written_.size()) > ctrl_.purgeWrite)
             {

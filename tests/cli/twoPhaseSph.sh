@@ -138,6 +138,34 @@ assert np.allclose(mesh.points[:, 0], x[k], rtol=0, atol=0) and np.allclose(mesh
 assert hp.max() > 1000, "no hydrostatic pressure at 0.05 s? max p %g" % hp.max()
 PY
 
+# --- a failed write (full disk; simulated by a file size limit with SIGXFSZ ignored, which makes
+# write() fail with EFBIG as a full disk fails with ENOSPC): exit 1 with the file and the reason,
+# never a signal, no temporary left, the earlier state intact (before 2026-12-24: the right
+# message, then SIGSEGV in HDF5's exit handler, exit 139, in the solver and in seedParticles)
+limited() {   # limited <KiB> command...: run with writes beyond KiB failing
+    local kib=$1
+    shift
+    (trap '' XFSZ; ulimit -f "$kib"; exec "$@")
+}
+cp -r "$c" "$tmp/full"
+echo 'endTime 0.075; writeInterval 0.025; startFrom latestTime;' >"$tmp/full/system/controlDict.variant"
+sum0=$(md5sum <"$tmp/full/0.05/particles.h5")
+expect 1 "FATAL ERROR: .*0.075/particles.h5: writing '.*0.075/particles.h5.tmp' failed: File too large" \
+    limited 40 "$bin/twoPhaseSph" -case "$tmp/full"
+[ ! -e "$tmp/full/0.075" ] || fail "a failed state write left its time directory or its temporary"
+[ "$(md5sum <"$tmp/full/0.05/particles.h5")" = "$sum0" ] || fail "a failed write changed the earlier state"
+expect 1 "FATAL ERROR: .*0/particles.h5: writing .*failed: File too large" limited 40 "$bin/seedParticles" -case "$tmp/full"
+expect 1 "FATAL ERROR: .*VTK/fluid_[0-9.]+\.vtu: cannot write VTK file \(OutOfDiskSpaceError: disk full\?\)" \
+    limited 2 "$bin/sphToVTK" -case "$tmp/full" -latestTime
+[ "$(grep -c . "$tmp/err")" -le 3 ] || { cat "$tmp/err" >&2; fail "a failed VTK write printed VTK's pipeline dump"; }
+# a link planted where the temporary goes is replaced, never written through
+echo keep >"$tmp/victim"
+mkdir -p "$tmp/full/0.075"
+ln -s "$tmp/victim" "$tmp/full/0.075/particles.h5.tmp"
+expect 0 "End" "$bin/twoPhaseSph" -case "$tmp/full"
+[ "$(cat "$tmp/victim")" = keep ] || fail "the state was written through a planted link"
+[ -f "$tmp/full/0.075/particles.h5" ] && [ ! -L "$tmp/full/0.075/particles.h5" ] || fail "no state written at 0.075"
+
 # --- a re-run from the start over an earlier run's later times: a warning names them
 cp -r "$c" "$tmp/stale"
 echo 'endTime 0.025; writeInterval 0.025; startFrom startTime;' >"$tmp/stale/system/controlDict.variant"

@@ -98,6 +98,7 @@ Examples
 \*---------------------------------------------------------------------------*/
 
 #include "ArgList.H"
+#include "AtomicFile.H"
 #include "ChebyshevFilterSeries.H"
 #include "Error.H"
 #include "Log.H"
@@ -125,27 +126,7 @@ fs::path resolve(const ArgList& args, const std::string& name)
 
 void writeAtomically(const fs::path& file, const std::string& text)
 {
-    fs::path tmp = file;
-    tmp += ".tmp." + std::to_string(getpid());
-    {
-        std::ofstream os(tmp, std::ios::binary);
-        if (!os) throw FatalError("cannot write output file '" + file.string() + "': " + std::strerror(errno));
-        os << text;
-        os.close();
-        if (!os)
-        {
-            std::error_code ec;
-            fs::remove(tmp, ec);
-            throw FatalError("cannot write output file '" + file.string() + "'");
-        }
-    }
-    std::error_code ec;
-    fs::rename(tmp, file, ec);
-    if (ec)
-    {
-        fs::remove(tmp, ec);
-        throw FatalError("cannot write output file '" + file.string() + "': " + ec.message());
-    }
+    writeFileAtomically(file, text.data(), text.size(), "output file '" + file.string() + "'");
 }
 
 } // namespace
