@@ -98,6 +98,83 @@ void checkResolvable(const Dictionary& pd, const std::vector<Polyline>& lines, d
                          "with this particle spacing; refine particleSpacing or enlarge the geometry");
 }
 
+//- One patch before its particles are made: its settings, curves and candidates
+struct PatchCandidates
+{
+    BoundaryPatchSummary summary;
+    int phase = 0;
+    FluidSide side = FluidSide::inside;
+    std::vector<Polyline> lines;
+    std::vector<WallParticle> wp;
+};
+
+//- The pieces (at most dx/8 long) of all patches' curves that face the fluid
+//  on at least one side, as two-point polylines
+std::vector<Polyline> exposedPieces(const std::vector<PatchCandidates>& patches, const SolidRegions& solid, double dx)
+{
+    std::vector<Polyline> pieces;
+    const double eps = 0.05 * dx;
+    for (const auto& pc : patches)
+        for (const auto& l : pc.lines)
+            for (std::size_t sgi = 0; sgi < l.nSegments(); ++sgi)
+            {
+                const Vector2 a = l.segmentStart(sgi), b = l.segmentEnd(sgi);
+                const double len = norm(b - a);
+                if (len <= 0) continue;
+                const Vector2 nu = leftNormal((1.0 / len) * (b - a));
+                const std::size_t n = std::max<std::size_t>(1, static_cast<std::size_t>(std::ceil(len / (0.125 * dx))));
+                for (std::size_t k = 0; k < n; ++k)
+                {
+                    const Vector2 p0 = a + (double(k) / double(n)) * (b - a);
+                    const Vector2 p1 = a + (double(k + 1) / double(n)) * (b - a);
+                    const Vector2 m = 0.5 * (p0 + p1);
+                    if (solid.contains(m + eps * nu) && solid.contains(m - eps * nu)) continue;
+                    Polyline piece;
+                    piece.points = {p0, p1};
+                    pieces.push_back(std::move(piece));
+                }
+            }
+    return pieces;
+}
+
+//- Buried candidates (their face looks into the solid of a closed patch)
+//  take the nearest exposed curve point as their foot, or are dropped when
+//  that is farther than the patch's layers (see BoundaryParticles.H)
+void settleBuried(std::vector<PatchCandidates>& patches, const SolidRegions& solid, double dx, BoundaryResult& res)
+{
+    if (solid.empty()) return;
+    const double eps = 0.25 * dx;
+    const auto buried = [&](const WallParticle& w) { return solid.contains(w.foot + eps * w.normal); };
+    bool any = false;
+    for (const auto& pc : patches)
+        for (const auto& w : pc.wp) any = any || buried(w);
+    if (!any) return;
+    const SegmentIndex index(exposedPieces(patches, solid, dx), dx);
+    for (auto& pc : patches)
+    {
+        const int nLayers = pc.summary.nLayers;
+        std::vector<WallParticle> kept;
+        kept.reserve(pc.wp.size());
+        for (const auto& w : pc.wp)
+        {
+            if (!buried(w)) { kept.push_back(w); continue; }
+            const auto hit = index.closest(w.position);
+            if (!hit.found() || hit.distance > nLayers * dx * (1 + 1e-9) || hit.distance <= 1e-12 * dx)
+            {
+                ++res.nBuriedDropped;
+                continue;
+            }
+            WallParticle m = w;
+            m.foot = hit.point;
+            m.normal = (1.0 / hit.distance) * (hit.point - w.position);
+            m.layer = std::min(nLayers - 1, static_cast<int>(std::floor(hit.distance / dx + 1e-9)));
+            kept.push_back(m);
+            ++res.nBuriedMoved;
+        }
+        pc.wp = std::move(kept);
+    }
+}
+
 //- The wall particles of patch (group) ip at rest: rho0, chi; counts them
 //  per layer in s
 ParticleSet patchParticles(const std::vector<WallParticle>& wp, const Phase& ph, int phase, double dx, std::size_t ip,
@@ -152,7 +229,7 @@ BoundaryResult makeBoundary(const Dictionary& dict, const std::filesystem::path&
     const int defaultLayers = std::max(1, static_cast<int>(std::ceil(2.0 * h / dx - 1e-9)));
 
     BoundaryResult res;
-    std::vector<ParticleSet> perPatch;
+    std::vector<PatchCandidates> candidates;
     for (std::size_t ip = 0; ip < names.size(); ++ip)
     {
         const std::string& name = names[ip];
@@ -161,22 +238,45 @@ BoundaryResult makeBoundary(const Dictionary& dict, const std::filesystem::path&
         const Dictionary& pd = patchesDict.subDict(name);
         pd.checkKeys({"curves", "type", "fluidSide", "layers", "phase"});
 
-        BoundaryPatchSummary s = readPatch(pd, name, phases, defaultLayers);
-        const int phase = phaseIndex(pd, phases, s.phase);
-        const FluidSide side = fluidSideFromName(s.fluidSide);
-        const std::vector<Polyline> lines = patchLines(pd, geometry, s, side);
-        checkResolvable(pd, lines, dx);
+        PatchCandidates pc;
+        pc.summary = readPatch(pd, name, phases, defaultLayers);
+        pc.phase = phaseIndex(pd, phases, pc.summary.phase);
+        pc.side = fluidSideFromName(pc.summary.fluidSide);
+        pc.lines = patchLines(pd, geometry, pc.summary, pc.side);
+        checkResolvable(pd, pc.lines, dx);
 
-        const auto wp = WallLayerGenerator(dx, s.nLayers).generate(lines, side);
-        if (wp.empty()) pd.fatal("curves", "no particle could be placed on the solid side of the curves");
+        pc.wp = WallLayerGenerator(dx, pc.summary.nLayers).generate(pc.lines, pc.side);
+        if (pc.wp.empty()) pd.fatal("curves", "no particle could be placed on the solid side of the curves");
+        if (pc.side == FluidSide::inside || pc.side == FluidSide::outside)
+            res.solid.add(pc.lines, pc.side == FluidSide::outside);
+        candidates.push_back(std::move(pc));
+    }
+    settleBuried(candidates, res.solid, dx, res);
 
-        perPatch.push_back(patchParticles(wp, phases[std::size_t(phase)], phase, dx, ip, s));
-        res.groupNames.push_back(name);
-        res.patches.push_back(s);
+    std::vector<ParticleSet> perPatch;
+    for (std::size_t ip = 0; ip < candidates.size(); ++ip)
+    {
+        auto& pc = candidates[ip];
+        perPatch.push_back(patchParticles(pc.wp, phases[std::size_t(pc.phase)], pc.phase, dx, ip, pc.summary));
+        res.groupNames.push_back(pc.summary.name);
+        res.patches.push_back(pc.summary);
     }
 
     joinPatches(perPatch, dx, res);
     return res;
+}
+
+
+void SolidRegions::add(std::vector<Polyline> loops, bool solidInside)
+{
+    regions_.emplace_back(PolygonRegion(std::move(loops)), solidInside);
+}
+
+bool SolidRegions::contains(const Vector2& p) const
+{
+    for (const auto& [region, solidInside] : regions_)
+        if (region.contains(p) == solidInside) return true;
+    return false;
 }
 
 

@@ -19,6 +19,17 @@
         }
     }
 
+  Walls where they bound the fluid: a closed curve with fluidSide inside
+  (a tank) or outside (an obstacle) also says where the solid is (outside
+  the tank, inside the obstacle). A candidate particle whose face looks
+  into another patch's solid (the bottom face of a box standing on the
+  floor, the floor under that box) is buried: it takes the nearest point of
+  the curves that do face the fluid as its foot point (normal and layer from
+  it; the corner particles of the box's foot) or, farther than `layers` dx
+  from them, is dropped. Before 2026-12-24 the box's bottom face got normals
+  pointing into the floor and pushed fluid under it (issue 15). Open curves
+  (fluidSide left/right) bound no solid region.
+
   Every patch is one group (group index = patch index, in file order; the
   StateInfo groupNames are the patch names). Its particles come from
   WallLayerGenerator on all its curves together: kind wall or body, layer
@@ -30,6 +41,7 @@
 #include "Dictionary.H"
 #include "ParticleSet.H"
 #include "PhaseProperties.H"
+#include "PolygonRegion.H"
 
 #include <filesystem>
 #include <iosfwd>
@@ -48,12 +60,29 @@ struct BoundaryPatchSummary
     std::size_t nParticles = 0;
 };
 
+//- The solid of the closed patches: outside a tank (fluidSide inside),
+//  inside an obstacle (fluidSide outside)
+class SolidRegions
+{
+public:
+    void add(std::vector<Polyline> loops, bool solidInside);
+    bool empty() const { return regions_.empty(); }
+    //- p lies in some patch's solid
+    bool contains(const Vector2& p) const;
+
+private:
+    std::vector<std::pair<PolygonRegion, bool>> regions_;
+};
+
 struct BoundaryResult
 {
     ParticleSet walls;                        //!< kind wall/body, ids 0..N-1
     std::vector<std::string> groupNames;      //!< patch names
     std::vector<BoundaryPatchSummary> patches;
     std::size_t nCrossPatchClose = 0;         //!< particles closer than dx/2 to another patch's
+    SolidRegions solid;                       //!< where no fluid may be (closed patches)
+    std::size_t nBuriedMoved = 0;             //!< buried candidates given a new foot point
+    std::size_t nBuriedDropped = 0;           //!< buried candidates dropped
 
     void print(std::ostream& os) const;
 };

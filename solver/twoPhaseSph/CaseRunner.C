@@ -332,6 +332,7 @@ int runCase(const ArgList& args)
     logSetup(solver);
 
     FunctionObjectList functions = FunctionObjectList::read(caseDir, solver.data(), solver.time());
+    solver.requestPatchLoads(functions.loadedPatches(), (caseDir / "system/functions").string());
     Writer writer(caseDir, ctrl);
     writer.write(solver, true);
     solver.prepareSampling();    // wall pressures of the start time for wall probes

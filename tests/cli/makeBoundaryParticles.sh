@@ -137,6 +137,7 @@ GEO
 sed -i 's/tank.geo/wide.geo/' "$c/system/seedDict" "$c/system/boundaryDict"
 expect 0 "End" "$bin/seedParticles" -case "$c"
 expect 0 "30 fluid particles are closer than dx/2" "$bin/makeBoundaryParticles" -case "$c"
+grep -q "30 fluid particles lie inside a wall's solid" "$tmp/out" "$tmp/err" || fail "fluid outside the closed tank not reported"
 grep -q "1530 fluid" "$tmp/out" || fail "overlapping fluid was not kept without -removeOverlap"
 expect 0 "Removed 30 fluid" "$bin/makeBoundaryParticles" -case "$c" -removeOverlap
 "$py" -c "
@@ -176,4 +177,46 @@ DICT
 expect 1 "boundaryDict:4.*fluidSide.*open.*left or right" "$bin/makeBoundaryParticles" -case "$c"
 sed -i 's/fluidSide inside/fluidSide left/' "$c/system/boundaryDict"
 expect 0 "floor +wall +left +water +3 +150" "$bin/makeBoundaryParticles" -case "$c"
+# a closed box standing on the floor (tests/data/geometry/tankWithBox.geo): the buried faces
+# (its bottom on the floor, the floor under it) are settled, and water drawn over the box
+# (surface waterOver) is a warning naming the count and the way out, removed with -removeOverlap
+b=$tmp/box
+mkdir -p "$b/system" "$b/constant/geometry"
+cp "$c/system/sphSchemes" "$b/system/"
+cp "$c/constant/phaseProperties" "$c/constant/g" "$b/constant/"
+cp "$src/tests/data/geometry/tankWithBox.geo" "$b/constant/geometry/"
+cat >"$b/system/boundaryDict" <<'DICT'
+geometry "constant/geometry/tankWithBox.geo";
+patches
+{
+    tank { curves (walls); type wall; fluidSide inside; }
+    box  { curves (box); type wall; fluidSide outside; }
+}
+DICT
+cat >"$b/system/seedDict" <<'DICT'
+geometry "constant/geometry/tankWithBox.geo";
+regions { water { surface water; phase water; } }
+DICT
+expect 0 "End" "$bin/seedParticles" -case "$b"
+expect 0 "Buried candidates .*: 28 given the nearest exposed wall point as foot, 26 dropped" \
+    "$bin/makeBoundaryParticles" -case "$b"
+grep -qE "box +wall +outside +water +3 +72 " "$tmp/out" || { cat "$tmp/out" >&2; fail "the box patch does not have 72 particles"; }
+"$py" - "$b/0/particles.h5" <<'PY' || fail "a wall particle of the box on the floor faces into a solid"
+import sys, h5py, numpy as np
+f = h5py.File(sys.argv[1], "r")
+P = {k: f["particles/" + k][:] for k in ("x", "y", "kind", "nx", "ny", "wx", "wy")}
+w = P["kind"] != 0
+# every wall particle's face looks into the water: foot + dx/4 normal is neither in the box nor below the floor
+qx, qy = P["wx"] + 0.005 * P["nx"], P["wy"] + 0.005 * P["ny"]
+inBox = (qx > 0.4) & (qx < 0.6) & (qy < 0.2)
+outside = (qx < 0) | (qx > 1) | (qy < 0) | (qy > 1)
+assert not np.any(w & (inBox | outside)), np.flatnonzero(w & (inBox | outside))[:5]
+PY
+sed -i 's/surface water;/surface waterOver;/' "$b/system/seedDict"
+expect 0 "" "$bin/seedParticles" -case "$b"
+expect 0 "WARNING: .*0/particles.h5: 100 fluid particles lie inside a wall's solid .*-removeOverlap" \
+    "$bin/makeBoundaryParticles" -case "$b"
+expect 0 "Removed [0-9]+ fluid particles closer than dx/2 to a wall particle or inside a wall's solid" \
+    "$bin/makeBoundaryParticles" -case "$b" -removeOverlap
+
 echo "makeBoundaryParticles CLI test passed"

@@ -25,6 +25,9 @@
 #   roll does; 6 % is that offset plus the 3 %. Measured: -1.4 % .. +4.0 %.
 # - no fluid particle outside the tank (tank frame) in any written state (once a second), both
 #   treatments: exact.
+# - the forces function object on the rolling patch tank, both treatments: force M g within 1 %,
+#   roll moment about the axis within 5 % (pressureInterpolation) and 8 % (dynamic) of the
+#   quasi-static amplitude after the first T1 window (see the script).
 # Reported: the wall-penetration guard's corrections (log.twoPhaseSph).
 set -euo pipefail
 . "$2/tests/lib/regressionFunctions"
@@ -46,6 +49,7 @@ sys.path.insert(0, sys.argv[2])
 import sphtools
 THETA0, OMEGA, RAMP, T1 = 0.05, 0.6, 2.0, 1.3189
 TOL = {"pressureInterpolation": 0.03, "dynamic": 0.06}
+MTOL = {"pressureInterpolation": 0.05, "dynamic": 0.08}
 ok = True
 for bt in ("pressureInterpolation", "dynamic"):
     c = os.path.join(work, bt)
@@ -64,6 +68,42 @@ for bt in ("pressureInterpolation", "dynamic"):
           f" tolerance {100 * TOL[bt]:.0f} %")
     print(f"  {inside['times']} states: {inside['outside']} fluid particle-times outside the tank, closest to a"
           f" wall {inside['minWallGap'] / 0.02:.2f} dx; guard corrections {sphtools.guard_corrections(c)}")
+    # the forces function object on the moving patch tank: quasi-statically the tank carries the
+    # water's weight, F = (0, -M g) in the lab, and its moment about the roll axis (0.5, 0) is
+    # that of the weight at the water's centroid: tilt by theta, free surface horizontal through
+    # the tank-frame point (0.5, 0.3): centroid (-tan(theta)/3.6, 0.15 + tan(theta)^2/7.2) about
+    # the axis in the tank frame, so M_z = M g (cos(theta) tan(theta)/3.6 + sin(theta)(0.15 +
+    # tan(theta)^2/7.2)), about 0.43 M g theta (63 N m/m at theta0). Asserted on the same T1
+    # windows: the force within 1 % of M g (the fluid's mean acceleration averages out); the
+    # moment, on the windows after the first (which holds the start's settling while the tilt
+    # is still near 0), within MTOL of the quasi-static amplitude M g 0.43 theta0: the dynamic
+    # response (omega/omega1)^2 = 1.6 %, the fluid's angular momentum change (I theta'' about
+    # 1 %), and the free sloshing the ramp leaves, which T1 windows cancel only as far as the
+    # SPH period is T1. Measured (2026-12-24, dx 0.02): pressureInterpolation -2.5 .. +3.1 %,
+    # dynamic -5.5 .. +6.1 % (the first window -5.7 and -6.2 %); a wrong CofR, sign or a
+    # missing layer would be off by tens of per cent.
+    M = 1000.0 * 0.3 * 1.0
+    fd = np.array([[float(v) for v in l.split()] for l in open(os.path.join(c, "postProcessing/tankForces/0/forces.dat"))
+                   if not l.startswith("#")])
+    md = np.array([[float(v) for v in l.split()] for l in open(os.path.join(c, "postProcessing/tankForces/0/moment.dat"))
+                   if not l.startswith("#")])
+    tf = fd[:, 0]
+    th = sphtools.roll_angle(tf, THETA0, OMEGA, RAMP)
+    tn = np.tan(th)
+    mqs = M * 9.81 * (np.cos(th) * tn / 3.6 + np.sin(th) * (0.15 + tn ** 2 / 7.2))
+    amp = M * 9.81 * (np.tan(THETA0) / 3.6 + np.sin(THETA0) * 0.15)
+    ferr, merr = [], []
+    for a in np.arange(0.0, tf.max() - T1 + 1e-9, T1 / 2):
+        s = (tf >= a) & (tf < a + T1)
+        ferr.append(max(abs(fd[s, 1].mean()), abs(fd[s, 2].mean() + M * 9.81)) / (M * 9.81))
+        if a >= T1 - 1e-9:
+            merr.append((md[s, 3].mean() - mqs[s].mean()) / amp)
+    print("  tank patch moment window errors [% of amplitude] " + " ".join(f"{100 * e:+.1f}" for e in merr))
+    print(f"  tank patch: force off M g by at most {100 * max(ferr):.2f} %, moment off quasi-static by at most"
+          f" {100 * max(map(abs, merr)):.2f} % of M g 0.43 theta0 ({amp:.1f} N m/m)")
+    if max(ferr) > 0.01 or max(map(abs, merr)) > MTOL[bt]:
+        print(f"  FAIL: the tank's load is not the quasi-static one (force 1 %, moment {100 * MTOL[bt]:.0f} %)")
+        ok = False
     if abs(worst[1]) > TOL[bt]:
         print(f"  FAIL: sensor pressure off the quasi-static hydrostatic pressure by more than {100 * TOL[bt]:.0f} %")
         ok = False

@@ -339,3 +339,44 @@ TEST(Forces, WritesLoadAndStateOfTheBody)
     EXPECT_EQ(s.rows[0][0], 0.25);
     EXPECT_EQ(s.rows[1], (std::vector<double>{0.5, 1, 2, 0, 0, -6, 0, 0, -9.81, 0}));
 }
+
+// forces on patches: the sum of the named patches' loads, moments moved from
+// the origin to CofR (M_C = M_O - C x F); body and patches exclude each
+// other; an unknown patch or a body's patch is an error naming the key; the
+// list tells the solver which patches to load; no row before a step ran.
+TEST(Forces, SumsPatchLoadsAboutCofR)
+{
+    TmpDir tmp("sphFunctionObjectTest");
+    SolverData d = data();
+    d.info.groupNames = {"left", "right", "hull"};
+    d.bodyOfGroup = {-1, -1, 0};
+    d.bodies.push_back(BodyState{});
+    d.bodies.back().name = "wedge";
+    EXPECT_NE(errorOf("f { type forces; patches (floor); }", d, tmp.path).find("no wall patch 'floor'"),
+              std::string::npos);
+    EXPECT_NE(errorOf("f { type forces; patches (hull); }", d, tmp.path).find("belongs to rigid body 'wedge'"),
+              std::string::npos);
+    EXPECT_NE(errorOf("f { type forces; patches (left); body wedge; }", d, tmp.path).find("not both"),
+              std::string::npos);
+    EXPECT_NE(errorOf("f { type forces; }", d, tmp.path).find("'patches (NAME ...);'"), std::string::npos);
+    EXPECT_NE(errorOf("f { type forces; patches (left); CofR (1 2 3 4); }", d, tmp.path).find("CofR"),
+              std::string::npos);
+    auto l = build("f { type forces; patches (left right); CofR (1 2 0); } g { type forces; patches (right); }", d,
+                   tmp.path);
+    EXPECT_EQ(l.loadedPatches(), (std::vector<std::string>{"left", "right"}));
+    d.patchLoads = {PatchLoad{"left", {1, 2}, {0.5, 0}, 3, 1}, PatchLoad{"right", {-4, 1}, {0, 0.25}, -1, 0}};
+    l.execute(d, true);           // the start: no load yet, no row
+    d.havePatchLoads = true;
+    d.info.time = 0.5;
+    l.execute(d, true);
+    l.write();
+    const auto f = readPostProcessingFile(tmp.path / "postProcessing" / "f" / "0" / "forces.dat");
+    ASSERT_EQ(f.rows.size(), 1u);
+    EXPECT_EQ(f.rows[0], (std::vector<double>{0.5, -2.5, 3.25, 0, -3, 3, 0, 0.5, 0.25, 0}));
+    // pressure: M_O 3 - 1 = 2, F (-3, 3): 2 - (1 * 3 - 2 * -3) = -7; viscous: 1 - (1 * 0.25 - 2 * 0.5) = 1.75
+    const auto m = readPostProcessingFile(tmp.path / "postProcessing" / "f" / "0" / "moment.dat");
+    EXPECT_EQ(m.rows[0], (std::vector<double>{0.5, 0, 0, -5.25, 0, 0, -7, 0, 0, 1.75}));
+    EXPECT_FALSE(fs::exists(tmp.path / "postProcessing" / "f" / "0" / "bodyState.dat"));
+    const auto g = readPostProcessingFile(tmp.path / "postProcessing" / "g" / "0" / "moment.dat");
+    EXPECT_EQ(g.rows[0], (std::vector<double>{0.5, 0, 0, -1, 0, 0, -1, 0, 0, 0}));
+}

@@ -339,3 +339,51 @@ TEST(WallPenetrationGuard, ReachesIntoAnAcuteTipOnlyForParticlesInsideIt)
     EXPECT_DOUBLE_EQ(P.x[b], 0.6 * kDx);
     EXPECT_DOUBLE_EQ(P.y[b], 0.3 - 0.72 * kDx);
 }
+
+// Loads on a fixed patch (forces function object with `patches`): the same
+// blob falls onto the block as a fixed wall. The patch's load is the
+// reaction of every pair force its particles give the fluid, so with the
+// block the only wall it equals minus the walls' total force on the fluid
+// (SolverData::wallForce, summed independently from the accelerations) to
+// rounding, and the blob must have pushed it down. A patch that is not in
+// the state, or a body's patch, is an error naming the patch.
+TEST(RigidBody, PatchLoadIsTheReactionOfTheWallForces)
+{
+    const SphSchemes sc = sphtest::schemes(kDx, "hByDx 1.3; artificialViscosity { alpha 0.1; switch off; }\n"
+        "XSPH { epsilon 0.5; } boundary { type pressureInterpolation; minWallDistance 0; }\n"
+        "domain { min (-1 -2); max (2 2); }");
+    const auto pp = PhaseProperties::fromDictionary(Dictionary::parse(
+        "phases (water); backgroundPressure 0; water { rho0 1000; gamma 7; c0 20; }", "phaseProperties"));
+    StateInfo info;
+    info.dx = kDx; info.h = sc.h; info.phaseNames = {"water"}; info.groupNames = {"block"};
+    ParticleSet p = makeScene(true);
+    for (std::size_t i = 0; i < p.size(); ++i)
+        if (p.kind[i] == static_cast<std::int32_t>(ParticleKind::body)) p.kind[i] = static_cast<std::int32_t>(ParticleKind::wall);
+    SphSolver s(std::move(p), info, sc, pp, {0, 0});
+    try
+    {
+        s.requestPatchLoads({"nope"}, "system/functions");
+        ADD_FAILURE() << "an unknown patch was accepted";
+    }
+    catch (const FatalError& e)
+    {
+        EXPECT_NE(std::string(e.what()).find("system/functions: no wall patch 'nope'"), std::string::npos) << e.what();
+    }
+    s.requestPatchLoads({"block"}, "system/functions");
+    double impulse = 0;
+    for (int i = 0; i < 200; ++i)
+    {
+        const double dt = s.maxDeltaT(0.3);
+        s.step(dt);
+        const auto& d = s.data();
+        ASSERT_TRUE(d.havePatchLoads);
+        ASSERT_EQ(d.patchLoads.size(), 1u);
+        const auto& l = d.patchLoads[0];
+        const double fx = l.forcePressure[0] + l.forceViscous[0], fy = l.forcePressure[1] + l.forceViscous[1];
+        const double scale = 1e-12 * (std::abs(d.wallForce[1]) + 1.0);
+        EXPECT_NEAR(fx, -d.wallForce[0], scale);
+        EXPECT_NEAR(fy, -d.wallForce[1], scale);
+        impulse += fy * dt;
+    }
+    EXPECT_LT(impulse, -0.1 * 100 * 1000 * kDx * kDx * 1.0);   // at least 10 % of the blob's momentum
+}

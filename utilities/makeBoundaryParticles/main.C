@@ -83,6 +83,9 @@ Examples
 #include "SphSchemes.H"
 #include "StateFile.H"
 #include "makeBoundaryParticlesUsage.H"
+#include "NumberFormat.H"
+
+#include <algorithm>
 
 #include <cmath>
 
@@ -115,10 +118,32 @@ int main(int argc, char** argv)
                 warning(std::to_string(boundary.nCrossPatchClose)
                         + " boundary particles are closer than dx/2 to a particle of another patch");
 
+            if (boundary.nBuriedMoved + boundary.nBuriedDropped > 0)
+                Info << "Buried candidates (their face looks into another patch's solid, e.g. the foot of an "
+                        "obstacle on the floor): " << boundary.nBuriedMoved << " given the nearest exposed wall "
+                        "point as foot, " << boundary.nBuriedDropped << " dropped\n";
+
             // keep the fluid of an existing state file
             const auto stateFile = initialStateFile(caseDir);
             ParticleSet fluid = keepParticles(stateFile, true, dx).particles;
-            const auto close = closerThan(fluid, boundary.walls, 0.5 * dx);
+            // fluid seeded inside an obstacle or outside the tank (a water surface drawn
+            // over an obstacle): never kept silently (a warning, as for the overlap below)
+            std::vector<std::size_t> inSolid;
+            for (std::size_t i = 0; i < fluid.size(); ++i)
+                if (boundary.solid.contains({fluid.x[i], fluid.y[i]})) inSolid.push_back(i);
+            std::vector<std::size_t> close = closerThan(fluid, boundary.walls, 0.5 * dx);
+            if (!inSolid.empty())
+            {
+                if (!args.found("removeOverlap"))
+                    warning(stateFile.string() + ": " + std::to_string(inSolid.size())
+                            + " fluid particles lie inside a wall's solid (inside a closed obstacle, outside a "
+                              "closed tank), the first at (" + shortNumber(fluid.x[inSolid[0]]) + " "
+                            + shortNumber(fluid.y[inSolid[0]]) + "): cut the obstacle out of the fluid's "
+                              "physical surfaces in the geometry, or rerun with -removeOverlap to delete them");
+                close.insert(close.end(), inSolid.begin(), inSolid.end());
+                std::sort(close.begin(), close.end());
+                close.erase(std::unique(close.begin(), close.end()), close.end());
+            }
             if (!close.empty())
             {
                 if (args.found("removeOverlap"))
@@ -130,7 +155,8 @@ int main(int argc, char** argv)
                         if (!drop[i]) keep.push_back(i);
                     fluid = subset(fluid, keep);
                     Info << "Removed " << close.size()
-                         << " fluid particles closer than dx/2 to a wall particle (-removeOverlap)\n";
+                         << " fluid particles closer than dx/2 to a wall particle or inside a wall's solid"
+                            " (-removeOverlap)\n";
                 }
                 else
                 {

@@ -25,11 +25,15 @@ namespace sph
 //  share of the bodies' loads in a fixed array (RigidBodies::fromDictionary
 //  refuses more)
 constexpr std::size_t maxRigidBodies = 8;
+//- The most load slots (rigid bodies plus patches of forces function
+//  objects): the pair loop's per-particle array
+constexpr std::size_t maxLoadSlots = 8;
 
-//- The layout of one fluid particle's share of one body's load
-//  (RigidBodies::loadShare): the part of its acceleration due to the body's
-//  particles, pressure and viscous, and their moments (r_b - X_j) x a_ab
-//  about the body's centre of mass
+//- The layout of one fluid particle's share of one load slot (a rigid body
+//  or a patch of a forces function object; SolverData::loadShare): the part
+//  of its acceleration due to the slot's particles, pressure and viscous,
+//  and their moments (r_b - X_j) x a_ab about the slot's centre X_j (a
+//  body's centre of mass, the origin for a patch)
 namespace bodyLoad
 {
 enum : std::size_t { pressureX, pressureY, viscousX, viscousY, momentPressure, momentViscous, size };
@@ -51,6 +55,16 @@ struct BodyState
     Vector2 forcePressure{0, 0}, forceViscous{0, 0};   //!< [N/m]
     double momentPressure = 0, momentViscous = 0;      //!< [N m/m]
     bool haveLoad = false;              //!< computed (a step ran)
+};
+
+//- The fluid's load on the wall particles of one patch (the reaction of the
+//  pair forces), moments about the origin: a `forces` function object on
+//  `patches` (Forces.H) moves them to its CofR
+struct PatchLoad
+{
+    std::string name;                                  //!< the patch (wall group)
+    Vector2 forcePressure{0, 0}, forceViscous{0, 0};   //!< [N/m]
+    double momentPressure = 0, momentViscous = 0;      //!< [N m/m] about (0, 0)
 };
 
 //- Where wall particle b's state as seen by phase k is kept in
@@ -96,6 +110,17 @@ struct SolverData
     // Rigid bodies (RigidBodies.H): bodyOfGroup[group] = body index or -1
     std::vector<BodyState> bodies;
     std::vector<int> bodyOfGroup;
+
+    // Loads on walls (pair term WallLoads.H): slots 0 .. bodies.size() - 1
+    // are the rigid bodies, then the patches whose load a forces function
+    // object asked for (patchLoads, in slot order); loadSlotOfGroup[group]
+    // = slot or -1; loadShare[(a * nLoadSlots + slot) * bodyLoad::size + k]
+    // each fluid particle's share, written by the pair loop
+    std::size_t nLoadSlots = 0;
+    std::vector<int> loadSlotOfGroup;
+    std::vector<double> loadShare;
+    std::vector<PatchLoad> patchLoads;
+    bool havePatchLoads = false;        //!< patchLoads computed (a step ran)
 
     CellList cells;
     std::size_t nFluid = 0, nWall = 0;

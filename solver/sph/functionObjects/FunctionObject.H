@@ -50,6 +50,7 @@
 #include "Dictionary.H"
 #include "SolverData.H"
 
+#include <algorithm>
 #include <filesystem>
 #include <memory>
 #include <ostream>
@@ -71,6 +72,9 @@ public:
     virtual void write() {}
     //- Print the buffered samples (toStdout mode) to os; nothing otherwise
     virtual void print(std::ostream& os) const {}
+    //- Wall patches whose load the solver must compute for this object
+    //  (SphSolver::requestPatchLoads; forces on `patches`)
+    virtual std::vector<std::string> loadedPatches() const { return {}; }
 };
 
 //- How a FunctionObjectList is built
@@ -108,6 +112,15 @@ public:
     void write() { for (auto& f : objects_) f->write(); }
     //- Print every object's buffered samples (toStdout mode)
     void print(std::ostream& os) const { for (const auto& f : objects_) f->print(os); }
+    //- The union of the objects' loadedPatches, in order of first mention
+    std::vector<std::string> loadedPatches() const
+    {
+        std::vector<std::string> all;
+        for (const auto& f : objects_)
+            for (const auto& p : f->loadedPatches())
+                if (std::find(all.begin(), all.end(), p) == all.end()) all.push_back(p);
+        return all;
+    }
     std::size_t size() const { return objects_.size(); }
     bool empty() const { return objects_.empty(); }
     FunctionObject& operator[](std::size_t i) { return *objects_[i]; }

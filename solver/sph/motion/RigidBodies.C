@@ -189,7 +189,6 @@ void RigidBodies::init(SolverData& d)
                              "has no free body of that name under 'bodies': add it back, or restart from a "
                              "state file of makeBoundaryParticles");
     }
-    loadShare_.assign(d.p.size() * bodies_.size() * bodyLoad::size, 0.0);
     d.info.bodies.clear();
     for (const auto& s : d.bodies)
         if (s.free)
@@ -201,12 +200,12 @@ void RigidBodies::collectLoads(SolverData& d) const
     const std::size_t nb = bodies_.size();
     if (nb == 0) return;
     const auto& P = d.p;
-    const std::size_t nq = bodyLoad::size * nb;
+    const std::size_t nq = bodyLoad::size * nb, stride = bodyLoad::size * d.nLoadSlots;
     std::vector<double> sum(nq, 0.0);
     for (std::size_t a = 0; a < P.size(); ++a)
     {
         if (!P.isFluid(a)) continue;
-        const double* s = loadShare_.data() + a * nq;
+        const double* s = d.loadShare.data() + a * stride;
         for (std::size_t q = 0; q < nq; ++q) sum[q] += P.m[a] * s[q];
     }
     for (std::size_t j = 0; j < nb; ++j)

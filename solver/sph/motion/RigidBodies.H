@@ -23,7 +23,7 @@
       }
 
   The fluid's load on a body is the reaction of the pair forces of its
-  particles on the fluid particles (pair term RigidBodyLoads.H):
+  particles on the fluid particles (pair term WallLoads.H):
   F = -sum_a m_a sum_{b in body} a_ab, moment M = -sum_a m_a sum_b
   (r_b - X) x a_ab about the centre of mass X, pressure (eq. 4) and viscous
   (artificial, eq. 7, and laminar) parts kept apart. So the fluid's and the
@@ -89,9 +89,6 @@ public:
 
 private:
     std::vector<Body> bodies_;
-    //- Each fluid particle's share of each body's load, written by the pair
-    //  loop (RigidBodyLoads.H): [(a * size() + j) * bodyLoad::size + bodyLoad::...]
-    std::vector<double> loadShare_;
 
     //- Prescribed body j's kinematics at time t into d.bodies[j]
     void setPrescribedState(SolverData& d, std::size_t j, double t) const;
@@ -116,10 +113,8 @@ public:
     //  from the dictionary), d.bodyOfGroup, and the particles' kinematics
     void init(SolverData& d);
 
-    //- The pair loop's output: each fluid particle's share of the loads
-    std::vector<double>& loadShare() { return loadShare_; }
-
-    //- The fluid's load on each body from loadShare (serial: the same sum
+    //- The fluid's load on each body from d.loadShare, slots 0 .. size() - 1
+    //  (WallLoads.H; serial: the same sum
     //  at any thread count)
     void collectLoads(SolverData& d) const;
 

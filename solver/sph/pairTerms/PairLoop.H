@@ -14,7 +14,7 @@
       LaminarViscosity               Morris et al. (1997)
       PressureGradient               eqs. (4), (10)
       RiemannInterface               water-air pairs, Rezavand et al. (2020)
-      RigidBodyLoads                 each body's share of the load
+      WallLoads                      each body's and loaded patch's share of the load
       ViscositySwitch                eq. (9), velocity gradient
       DensityDiffusion               delta-SPH
       Xsph                           Monaghan (1994)

@@ -33,7 +33,7 @@ struct PairTermSelection
 {
     bool wallPhaseStates = false;   //!< fluid of more than one phase (WallPhaseStatesTerm)
     bool wallContinuity = false;    //!< walls follow continuity (dynamic boundary)
-    bool rigidBodies = false;       //!< the case has rigid bodies
+    bool wallLoads = false;         //!< loads on bodies or patches (WallLoads: d.nLoadSlots > 0)
     //- artificial viscosity (always), its switch if viscosity->switched()
     const ArtificialViscosity::Coefficients* viscosity = nullptr;
     const LaminarViscosity::Coefficients* laminar = nullptr;     //!< null: no phase has nu > 0
@@ -45,7 +45,6 @@ struct PairTermSelection
     //- null: no kernel count in the loop; used only with wallPhaseStates
     LightPhaseCounts* lightCount = nullptr;
     double* kNext = nullptr;                       //!< the switch's k^{n+1}
-    std::vector<double>* bodyLoads = nullptr;      //!< RigidBodies::loadShare
 };
 
 //- drho, the accelerations and their wall and body shares, XSPH and the

@@ -17,7 +17,7 @@
 #include "PairLoop.H"
 #include "PairRates.H"
 #include "PressureGradient_ColagrossiLandrini2003.H"
-#include "RigidBodyLoads.H"
+#include "WallLoads.H"
 #include "RiemannInterface_Rezavand2020.H"
 #include "ViscositySwitch_ColagrossiLandrini2003.H"
 #include "WallPhaseStatesTerm.H"
@@ -106,7 +106,7 @@ void computePairRates(SolverData& d, const Kernel& K, const PairTermSelection& s
             Optional{s.laminar != nullptr, [&] { return LaminarViscosity(d, h, *s.laminar); }},
             Always{[&] { return PressureGradient(d); }},
             OptionalWith<WallPhaseStatesTerm, decltype(makeRiemann)>{s.riemannInterface != nullptr, makeRiemann},
-            Optional{s.rigidBodies, [&] { return RigidBodyLoads(d, *s.bodyLoads); }},
+            Optional{s.wallLoads, [&] { return WallLoads(d); }},
             Optional{av.switched(), [&] { return ViscositySwitch(h, s.kNext); }},
             Optional{s.diffusion != nullptr, [&] { return DensityDiffusion(d, h, *s.diffusion); }},
             Optional{s.xsph && s.xsph->active(), [&] { return Xsph<Kernel>(d, K, *s.xsph); }},

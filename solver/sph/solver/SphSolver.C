@@ -100,6 +100,81 @@ void SphSolver::setBodies(RigidBodies b)
     motion_.exclude(bodies_.bodyGroups(d_.info.groupNames.size()), d_.info.groupNames);
     motion_.setKinematics(d_, d_.info.time);
     bodies_.init(d_);
+    setLoadSlots();
+}
+
+void SphSolver::requestPatchLoads(const std::vector<std::string>& patches, const std::string& where)
+{
+    const auto& groups = d_.info.groupNames;
+    for (const auto& name : patches)
+    {
+        const auto it = std::find(groups.begin(), groups.end(), name);
+        if (it == groups.end())
+        {
+            std::string list;
+            for (const auto& g : groups) list += " " + g;
+            throw FatalError(where + ": no wall patch '" + name + "' in the state file; patches:"
+                             + (list.empty() ? std::string(" none") : list));
+        }
+        const auto g = static_cast<std::size_t>(it - groups.begin());
+        if (g < d_.bodyOfGroup.size() && d_.bodyOfGroup[g] >= 0)
+            throw FatalError(where + ": patch '" + name + "' belongs to rigid body '"
+                             + d_.bodies[static_cast<std::size_t>(d_.bodyOfGroup[g])].name
+                             + "': its load is the body's (forces with body "
+                             + d_.bodies[static_cast<std::size_t>(d_.bodyOfGroup[g])].name + ";)");
+        if (std::find(loadedPatches_.begin(), loadedPatches_.end(), name) == loadedPatches_.end())
+            loadedPatches_.push_back(name);
+    }
+    if (d_.bodies.size() + loadedPatches_.size() > maxLoadSlots)
+        throw FatalError(where + ": loads on " + std::to_string(d_.bodies.size()) + " rigid bodies and "
+                         + std::to_string(loadedPatches_.size()) + " patches: at most "
+                         + std::to_string(maxLoadSlots) + " together");
+    setLoadSlots();
+}
+
+void SphSolver::setLoadSlots()
+{
+    const auto& groups = d_.info.groupNames;
+    const std::size_t nb = d_.bodies.size();
+    d_.loadSlotOfGroup.assign(groups.size(), -1);
+    for (std::size_t g = 0; g < groups.size() && g < d_.bodyOfGroup.size(); ++g)
+        d_.loadSlotOfGroup[g] = d_.bodyOfGroup[g];
+    d_.patchLoads.clear();
+    for (const auto& name : loadedPatches_)
+    {
+        const auto g = static_cast<std::size_t>(std::find(groups.begin(), groups.end(), name) - groups.begin());
+        d_.loadSlotOfGroup[g] = static_cast<int>(nb + d_.patchLoads.size());
+        d_.patchLoads.push_back(PatchLoad{name, {0, 0}, {0, 0}, 0, 0});
+    }
+    d_.havePatchLoads = false;
+    d_.nLoadSlots = nb + d_.patchLoads.size();
+    d_.loadShare.assign(d_.p.size() * d_.nLoadSlots * bodyLoad::size, 0.0);
+}
+
+void SphSolver::collectPatchLoads()
+{
+    if (d_.patchLoads.empty()) return;
+    const auto& P = d_.p;
+    const std::size_t nb = d_.bodies.size(), np = d_.patchLoads.size();
+    const std::size_t stride = bodyLoad::size * d_.nLoadSlots;
+    std::vector<double> sum(bodyLoad::size * np, 0.0);
+    for (std::size_t a = 0; a < P.size(); ++a)
+    {
+        if (!P.isFluid(a)) continue;
+        const double* s = d_.loadShare.data() + a * stride + bodyLoad::size * nb;
+        for (std::size_t q = 0; q < sum.size(); ++q) sum[q] += P.m[a] * s[q];
+    }
+    for (std::size_t j = 0; j < np; ++j)
+    {
+        // the wall's load is the reaction: minus what its particles gave the fluid
+        const double* s = sum.data() + bodyLoad::size * j;
+        PatchLoad& l = d_.patchLoads[j];
+        l.forcePressure = {-s[bodyLoad::pressureX], -s[bodyLoad::pressureY]};
+        l.forceViscous = {-s[bodyLoad::viscousX], -s[bodyLoad::viscousY]};
+        l.momentPressure = -s[bodyLoad::momentPressure];
+        l.momentViscous = -s[bodyLoad::momentViscous];
+    }
+    d_.havePatchLoads = true;
 }
 
 void SphSolver::setMotion(PrescribedMotion m)
@@ -197,14 +272,13 @@ void SphSolver::forces()
     terms.wallPhaseStates = multiPhase_;
     terms.wallContinuity = models_.boundary->wallsIntegrateDensity();
     terms.laminar = laminar_ ? models_.laminar.get() : nullptr;
-    terms.rigidBodies = bodies_.active();
+    terms.wallLoads = d_.nLoadSlots > 0;
     terms.viscosity = models_.viscosity.get();
     terms.diffusion = models_.diffusion.get();
     terms.riemannInterface = multiPhase_ ? models_.interface.get() : nullptr;
     terms.xsph = &models_.xsph;
     terms.kNext = kNext_.data();
     terms.lightCount = multiPhase_ ? models_.reinit->pairLoopCounts(d_) : nullptr;
-    terms.bodyLoads = &bodies_.loadShare();
     // without the switch every particle has k = 1 (the constant-coefficient viscosity)
     if (!models_.viscosity->switched()) std::fill(kNext_.begin(), kNext_.end(), 1.0);
     withKernel(d_.schemes.kernel, d_.schemes.h, [&](const auto& K) { computePairRates(d_, K, terms); });
@@ -227,6 +301,7 @@ void SphSolver::forces()
     d_.wallPower = pw;
     d_.haveWallForce = true;
     bodies_.collectLoads(d_);
+    collectPatchLoads();
 }
 
 void SphSolver::checkDivergence(double dt) const

@@ -59,7 +59,12 @@ class SphSolver
     bool multiPhase_ = false;   //!< the fluid has particles of more than one phase
     bool laminar_ = false;   //!< a phase has nu > 0 (laminar viscosity in the pair loop)
 
+    std::vector<std::string> loadedPatches_;   //!< requestPatchLoads
     void setDomain();
+    //- Slots of WallLoads (SolverData): the bodies, then loadedPatches_
+    void setLoadSlots();
+    //- d_.patchLoads from d_.loadShare (serial)
+    void collectPatchLoads();
     //- DivergenceError naming the first fluid particle that is not finite,
     //  left the domain or has an insane density after the step of size dt
     void checkDivergence(double dt) const;
@@ -76,6 +81,12 @@ public:
     //  exclude the bodies'); sets the bodies' state and particle kinematics
     void setBodies(RigidBodies b);
     const RigidBodies& bodies() const { return bodies_; }
+
+    //- Compute the fluid's load on these wall patches (group names) at every
+    //  step, into data().patchLoads (forces function objects on `patches`).
+    //  FatalError naming `where` for an unknown patch, a body's patch (its
+    //  load is the body's) or more than maxLoadSlots bodies and patches.
+    void requestPatchLoads(const std::vector<std::string>& patches, const std::string& where);
 
     //- Construct by reading system/sphSchemes, constant/phaseProperties, constant/g
     //  and constant/motionProperties (optional: motion, bodies)
