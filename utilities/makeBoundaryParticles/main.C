@@ -16,9 +16,14 @@ Description
     system/controlDict, default 0). If that file exists, its
     fluid particles (from seedParticles) are kept and its wall and body
     particles replaced; ids are renumbered 0..N-1, fluid first. Fluid
-    particles closer than dx/2 to a wall particle are reported (and removed
-    with -removeOverlap). A summary (particles per patch and layer) goes to
-    the log (stdout).
+    particles closer than dx/2 to a wall particle or inside a closed
+    patch's solid (inside an obstacle, outside a tank) are reported (and
+    removed with -removeOverlap). Where a patch's face looks into another
+    closed patch's solid (a box standing on the floor: its bottom face and
+    the floor under it), its candidates take the nearest exposed wall point
+    as foot, or are dropped beyond `layers` dx: an obstacle may be drawn as
+    a closed outline wherever it stands. A summary (particles per patch and
+    layer) goes to the log (stdout).
 
 Usage
     makeBoundaryParticles [-case DIR] [-dx VALUE] [-dict FILE]
