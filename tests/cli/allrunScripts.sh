@@ -227,6 +227,19 @@ check "etc/bootstrap unknown option exits 2" test "$status" -eq 2
 status=0; out=$(cd "$tmp" && "$srcDir/etc/bootstrap" -check 2>&1) || status=$?
 check "etc/bootstrap -check exits 0 on this (bootstrapped) machine: $out" test "$status" -eq 0
 check "etc/bootstrap -check says all present" contains "$out" "bootstrap: all dependencies present"
+# the VTK it builds against: the one this machine has (never the other, whose Python
+# conflicts with it and would remove the user's); SPH_VTK forces one
+if dpkg-query -W -f='${Status}' python3-paraview 2>/dev/null | grep -q "install ok installed"; then
+    check "etc/bootstrap -check names ParaView's VTK where ParaView is installed" contains "$out" "VTK: ParaView's"
+    status=0; out=$(SPH_VTK=system "$srcDir/etc/bootstrap" -check 2>&1) || status=$?
+    check "etc/bootstrap -check SPH_VTK=system: libvtk9-dev missing here (it needs python3-vtk9)" \
+        contains "$out" "missing Debian packages: libvtk9-dev"
+else
+    check "etc/bootstrap -check names libvtk9-dev where python3-vtk9 is installed" contains "$out" \
+        "VTK: Debian's libvtk9-dev"
+fi
+status=0; SPH_VTK=nonsense "$srcDir/etc/bootstrap" -check > /dev/null 2>&1 || status=$?
+check "etc/bootstrap SPH_VTK=nonsense exits 2" test "$status" -eq 2
 status=0
 out=$(SPH_BOOTSTRAP_PACKAGES="sph-no-such-package" "$srcDir/etc/bootstrap" -check 2>&1) || status=$?
 check "etc/bootstrap -check exits 1 on a missing package" test "$status" -eq 1

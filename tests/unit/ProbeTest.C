@@ -612,8 +612,9 @@ TEST(Interface, FlatInterfaceAndFreeSurface)
         if (s[0] > support && s[0] < L - support) { EXPECT_NEAR(s[1], H, 0.01 * dx); }
     }
     EXPECT_NEAR(fo.length(), L, dx);
-    EXPECT_TRUE(fs::exists(tmp.path / "postProcessing/i/0/interface_0.vtp"));
-    EXPECT_NE(slurp(tmp.path / "postProcessing/i/0/interface.vtp.series").find("interface_0.vtp"), std::string::npos);
+    EXPECT_TRUE(fs::exists(tmp.path / "VTK/i/interface_0.vtp"));
+    EXPECT_NE(slurp(tmp.path / "VTK/i.vtp.series").find("\"i/interface_0.vtp\""), std::string::npos);
+    EXPECT_FALSE(fs::exists(tmp.path / "postProcessing/i/0/interface_0.vtp"));
     EXPECT_NE(slurp(tmp.path / "postProcessing/i/0/interface.dat").find("length"), std::string::npos);
 
     SolverData w = emptyData();

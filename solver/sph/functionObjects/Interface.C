@@ -64,7 +64,7 @@ Interface::Interface(const std::string& name, const Dictionary& dict, const Solv
     const std::string ph = d.phases.size() > 0 ? d.phases[static_cast<std::size_t>(phase_)].name : "fluid";
     table_ = &addTable("interface.dat",
                        {"Contour 0.5 of the volume fraction (two phases) or colour (one phase) of " + ph
-                        + ": length [m] and number of segments; the lines are interface_<step>.vtp"},
+                        + ": length [m] and number of segments; the lines are VTK/" + name + ".vtp.series"},
                        {"length", "segments"});
 }
 
@@ -134,22 +134,24 @@ void Interface::sample(const SolverData& d)
 
 void Interface::writeVtp(const SolverData& d)
 {
-    // the same directory as the function object's table (PostProcessingFile: timeName)
-    const auto dir = output().caseDir / "postProcessing" / name() / timeName(output().startTime);
+    // next to the particles' series (VTK/fluid.vtu.series): VTK/<name>.vtp.series, its
+    // files in VTK/<name>/ (before 2026-12-24 both were under postProcessing/<name>/<time>/)
+    const auto vtkDir = output().caseDir / "VTK";
+    const auto dir = vtkDir / name();
     std::error_code ec;
     std::filesystem::create_directories(dir, ec);
     if (ec) throw FatalError(dir.string() + ": cannot create directory: " + ec.message());
-    const auto seriesFile = dir / "interface.vtp.series";
+    const auto seriesFile = vtkDir / (name() + ".vtp.series");
     const double t = d.info.time;
     if (firstWrite_)
     {
-        // a restart in the same directory continues the series without the times it recomputes
+        // a restart continues the series without the times it recomputes
         for (auto& e : readVtkSeries(seriesFile))
-            if (e.time < t && std::filesystem::exists(dir / e.name, ec)) series_.push_back(std::move(e));
+            if (e.time < t && std::filesystem::exists(vtkDir / e.name, ec)) series_.push_back(std::move(e));
         firstWrite_ = false;
     }
-    const std::string file = "interface_" + std::to_string(d.info.step) + ".vtp";
-    writeVtkLines(dir / file, segments_, t);
+    const std::string file = name() + "/interface_" + std::to_string(d.info.step) + ".vtp";
+    writeVtkLines(vtkDir / file, segments_, t);
     std::erase_if(series_, [&](const VtkSeriesEntry& e) { return e.name == file || e.time >= t; });
     series_.push_back({file, t});
     writeVtkSeries(seriesFile, series_);

@@ -30,12 +30,13 @@
   the grid spacing where the particles resolve the interface (unit test:
   a flat interface within dx/10, a circle's length within 2 %).
 
-  Output, per sample: postProcessing/<name>/<startTime>/interface_<step>.vtp
-  (VTK poly data, one line cell per segment; open
-  postProcessing/<name>/<startTime>/interface.vtp.series in ParaView for the
-  time series, over the particles of VTK/fluid.vtu.series) and a row of
-  interface.dat: the contour's length [m] and its number of segments. In
-  the toStdout mode of probeParticles only the table is printed.
+  Output, per sample: VTK/<name>/interface_<step>.vtp (VTK poly data, one
+  line cell per segment; open VTK/<name>.vtp.series in ParaView for the time
+  series, next to the particles' VTK/fluid.vtu.series; before 2026-12-24
+  under postProcessing/<name>/<startTime>/) and a row of
+  postProcessing/<name>/<startTime>/interface.dat: the contour's length [m]
+  and its number of segments. In the toStdout mode of probeParticles only
+  the table is printed.
 \*---------------------------------------------------------------------------*/
 #pragma once
 
