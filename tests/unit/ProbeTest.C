@@ -428,6 +428,25 @@ TEST(WaveGauges, DrySubmergedAndTwoPhase)
     EXPECT_EQ(gaugesOf(l, 1).lastValues()[0], 0.5);
 }
 
+// Water on the lid (a film two particles thick under a lid at y = 0.6, as spray leaves it after
+// a roof impact) over still water 0.3 deep: a gauge whose line reaches the lid reads the
+// water's surface, not the lid (before 2026-12-24: 0.58, the film's underside); a film thicker
+// than the kernel support below the line's top (a real layer) is still a surface; and the line
+// submerged to its top with nothing below a gap still reads its top (DrySubmergedAndTwoPhase).
+TEST(WaveGauges, WaterOnTheLidIsNotTheSurface)
+{
+    TmpDir tmp("sphProbeTest");
+    SolverData d = emptyData();
+    addWater(d, 0.5, 0.3);
+    for (int j = 58; j < 60; ++j)
+        for (int i = 0; i < 50; ++i) d.p.push((i + 0.5) * dx, (j + 0.5) * dx, rho0 * dx * dx, rho0, ParticleKind::fluid, 0);
+    auto l = build("g { type waveGauges; gaugeLocations ((0.25 0 0.6) (0.25 0 0.8)); }", d, tmp.path);
+    l.execute(d, true);
+    const auto& v = gaugesOf(l).lastValues();
+    EXPECT_NEAR(v[0], 0.3, 0.25 * dx) << "the line to the lid reads the surface below the film";
+    EXPECT_NEAR(v[1], 0.6, 0.25 * dx) << "a line 0.2 m above the film sees it as the surface";
+}
+
 // A dry line over a floor reads the floor, not below it: water 0 <= x <= 0.3 on a floor of
 // three wall layers 0 <= x <= 0.5 (their centres at -dx/2 .. -5 dx/2); a gauge at x = 0.4
 // without a y range, whose line then starts at the lowest wall particle (-2.5 dx), reads

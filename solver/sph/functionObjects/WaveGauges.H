@@ -22,7 +22,10 @@
   above the surface are ignored as long as their colour stays below 0.5
   (a single particle reaches about 0.27 with the cubic spline, h = 1.3 dx);
   a detached sheet thicker than about one particle layer is taken as the
-  surface, as a real gauge would see it.
+  surface, as a real gauge would see it. Water at the top of the line
+  (within the kernel support 2h below ymax: a film on a tank's lid, spray
+  that hits it) is not the surface when the line is dry below it: the scan
+  goes on under that gap (before 2026-12-24 such a gauge read the lid).
 
   `scan fromBottom;` instead gives the top of the water column standing on
   the gauge's foot, as a resistance wave probe whose wetted length starts at
