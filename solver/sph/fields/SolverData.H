@@ -67,6 +67,18 @@ struct PatchLoad
     double momentPressure = 0, momentViscous = 0;      //!< [N m/m] about (0, 0)
 };
 
+//- The wall's load from the summed shares of one slot (sumLoadShares): the
+//  reaction, minus what the slot's particles gave the fluid; L has
+//  forcePressure, forceViscous, momentPressure, momentViscous
+template<class L>
+void setReactionLoad(L& l, const double* s)
+{
+    l.forcePressure = {-s[bodyLoad::pressureX], -s[bodyLoad::pressureY]};
+    l.forceViscous = {-s[bodyLoad::viscousX], -s[bodyLoad::viscousY]};
+    l.momentPressure = -s[bodyLoad::momentPressure];
+    l.momentViscous = -s[bodyLoad::momentViscous];
+}
+
 //- Where wall particle b's state as seen by phase k is kept in
 //  SolverData::wallRho, wallC, wallM, wallP (nPhases: SolverData::wallPhases)
 constexpr std::size_t wallPhaseIndex(std::size_t b, std::size_t k, std::size_t nPhases)
@@ -138,6 +150,45 @@ struct SolverData
     {
         const auto n = particlesPerPhase(true);
         return std::count_if(n.begin(), n.end(), [](std::size_t count) { return count > 0; }) > 1;
+    }
+
+    //- Sum over the fluid particles of m_a times their loadShare for the
+    //  load slots first .. first + count - 1: count * bodyLoad::size numbers
+    //  (serial: the same sum at any thread count)
+    std::vector<double> sumLoadShares(std::size_t first, std::size_t count) const
+    {
+        std::vector<double> sum(bodyLoad::size * count, 0.0);
+        const std::size_t stride = bodyLoad::size * nLoadSlots;
+        for (std::size_t a = 0; a < p.size(); ++a)
+        {
+            if (!p.isFluid(a)) continue;
+            const double* s = loadShare.data() + a * stride + bodyLoad::size * first;
+            for (std::size_t q = 0; q < sum.size(); ++q) sum[q] += p.m[a] * s[q];
+        }
+        return sum;
+    }
+
+    //- Why a wall patch's load cannot be asked for ("" if it can): not a
+    //  patch of the state file, or a rigid body's (its load is the body's)
+    std::string patchLoadProblem(const std::string& patch) const
+    {
+        const auto& groups = info.groupNames;
+        const auto it = std::find(groups.begin(), groups.end(), patch);
+        if (it == groups.end())
+        {
+            std::string list;
+            for (const auto& name : groups) list += " " + name;
+            return "no wall patch '" + patch + "' (the patches of system/boundaryDict in the state file:"
+                   + (list.empty() ? std::string(" none") : list) + ")";
+        }
+        const auto k = static_cast<std::size_t>(it - groups.begin());
+        if (k < bodyOfGroup.size() && bodyOfGroup[k] >= 0)
+        {
+            const std::string& body = bodies[static_cast<std::size_t>(bodyOfGroup[k])].name;
+            return "patch '" + patch + "' belongs to rigid body '" + body + "': use 'body " + body
+                   + ";' (its moment is about its centre of mass)";
+        }
+        return "";
     }
 
     void resizeScratch()

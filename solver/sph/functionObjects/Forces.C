@@ -40,23 +40,10 @@ Forces::Forces(const std::string& name, const Dictionary& dict, const SolverData
     {
         patches_ = dict.get<std::vector<std::string>>("patches");
         if (patches_.empty()) dict.fatal("patches", "an empty list: name at least one wall patch");
-        const auto& groups = d.info.groupNames;
         for (const auto& pn : patches_)
         {
-            const auto it = std::find(groups.begin(), groups.end(), pn);
-            if (it == groups.end())
-            {
-                std::string list;
-                for (const auto& g : groups) list += " " + g;
-                dict.fatal("patches", "no wall patch '" + pn + "' (the patches of system/boundaryDict in the "
-                                      "state file:" + (list.empty() ? std::string(" none") : list) + ")");
-            }
-            const auto g = static_cast<std::size_t>(it - groups.begin());
-            if (g < d.bodyOfGroup.size() && d.bodyOfGroup[g] >= 0)
-                dict.fatal("patches", "patch '" + pn + "' belongs to rigid body '"
-                                          + d.bodies[static_cast<std::size_t>(d.bodyOfGroup[g])].name
-                                          + "': use 'body " + d.bodies[static_cast<std::size_t>(d.bodyOfGroup[g])].name
-                                          + ";' (its moment is about its centre of mass)");
+            const std::string problem = d.patchLoadProblem(pn);
+            if (!problem.empty()) dict.fatal("patches", problem);
         }
         if (dict.found("CofR"))
         {

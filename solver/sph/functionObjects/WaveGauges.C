@@ -195,6 +195,40 @@ double floorUnder(const ParticleSet& p, const ToFrame& toFrame, double x, double
     return top < y0 ? y0 : std::min(top, y1);
 }
 
+//- The fromTop scan of the line x from y1 down to y0 in steps dy: the first
+//  dry -> wet crossing of colour(x, y) = 0.5 (interpolated), NaN if the line
+//  is dry. A wet stretch that starts within the kernel support of the
+//  line's top (water on the lid, spray hitting it) is not the surface when
+//  the line is dry below it and wet again further down: the scan goes on
+//  below the gap (before 2026-12-24 such a gauge read the lid). Without
+//  water further down, the top stretch is the surface (submerged to the
+//  top: y1).
+template<class Colour>
+double scanFromTop(const Colour& colour, double x, double y0, double y1, double dy, double support)
+{
+    const auto n = static_cast<long>(std::ceil((y1 - y0) / dy - 1e-9));
+    double yPrev = y1, cPrev = colour(x, y1);
+    bool wet = cPrev >= 0.5;                 // inside a wet stretch
+    double topOfStretch = wet ? y1 : std::numeric_limits<double>::quiet_NaN();
+    for (long k = 1; k <= n; ++k)
+    {
+        const double y = std::max(y0, y1 - static_cast<double>(k) * dy);
+        const double c = colour(x, y);
+        if (!wet && c >= 0.5)
+        {
+            const double e = y + (0.5 - c) / (cPrev - c) * (yPrev - y);
+            if (e < y1 - support || !std::isnan(topOfStretch)) return e;
+            wet = true;                      // at the top: look for a gap below
+            topOfStretch = e;
+        }
+        else if (wet && c < 0.5)
+            wet = false;                     // the gap under the lid's water
+        yPrev = y;
+        cPrev = c;
+    }
+    return topOfStretch;                     // nothing below the top stretch (or NaN: dry)
+}
+
 } // namespace
 
 void WaveGauges::sample(const SolverData& d)
@@ -248,33 +282,7 @@ void WaveGauges::sample(const SolverData& d)
                 values_[gi] = e;
                 continue;
             }
-            // scanned down from y1 in steps dy: the first dry -> wet crossing (C = 0.5,
-            // interpolated) is the surface. A wet stretch that starts within the kernel
-            // support of the line's top (water on the lid, spray hitting it) is not the
-            // surface when the line is dry below it and wet again further down: the scan
-            // goes on below the gap (before 2026-12-24 such a gauge read the lid). Without
-            // water further down, the top stretch is the surface (submerged to the top: y1).
-            const auto n = static_cast<long>(std::ceil((y1 - y0) / dy - 1e-9));
-            double yPrev = y1, cPrev = colour(g.x, y1);
-            bool wet = cPrev >= 0.5;                 // inside a wet stretch
-            double topOfStretch = wet ? y1 : std::numeric_limits<double>::quiet_NaN();
-            for (long k = 1; k <= n; ++k)
-            {
-                const double y = std::max(y0, y1 - static_cast<double>(k) * dy);
-                const double c = colour(g.x, y);
-                if (!wet && c >= 0.5)
-                {
-                    const double e = y + (0.5 - c) / (cPrev - c) * (yPrev - y);
-                    if (e < y1 - sc.support || !std::isnan(topOfStretch)) { elevation = e; break; }
-                    wet = true;                      // at the top: look for a gap below
-                    topOfStretch = e;
-                }
-                else if (wet && c < 0.5)
-                    wet = false;                     // the gap under the lid's water
-                yPrev = y;
-                cPrev = c;
-            }
-            if (std::isnan(elevation)) elevation = topOfStretch;   // nothing below the top stretch (or NaN: dry)
+            elevation = scanFromTop(colour, g.x, y0, y1, dy, sc.support);
             values_[gi] = std::isnan(elevation) ? dry() : elevation;
         }
     });

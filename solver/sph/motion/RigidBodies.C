@@ -199,25 +199,11 @@ void RigidBodies::collectLoads(SolverData& d) const
 {
     const std::size_t nb = bodies_.size();
     if (nb == 0) return;
-    const auto& P = d.p;
-    const std::size_t nq = bodyLoad::size * nb, stride = bodyLoad::size * d.nLoadSlots;
-    std::vector<double> sum(nq, 0.0);
-    for (std::size_t a = 0; a < P.size(); ++a)
-    {
-        if (!P.isFluid(a)) continue;
-        const double* s = d.loadShare.data() + a * stride;
-        for (std::size_t q = 0; q < nq; ++q) sum[q] += P.m[a] * s[q];
-    }
+    const std::vector<double> sum = d.sumLoadShares(0, nb);
     for (std::size_t j = 0; j < nb; ++j)
     {
-        // the body's load is the reaction: minus what its particles gave the fluid
-        const double* s = sum.data() + bodyLoad::size * j;
-        BodyState& b = d.bodies[j];
-        b.forcePressure = {-s[bodyLoad::pressureX], -s[bodyLoad::pressureY]};
-        b.forceViscous = {-s[bodyLoad::viscousX], -s[bodyLoad::viscousY]};
-        b.momentPressure = -s[bodyLoad::momentPressure];
-        b.momentViscous = -s[bodyLoad::momentViscous];
-        b.haveLoad = true;
+        setReactionLoad(d.bodies[j], sum.data() + bodyLoad::size * j);
+        d.bodies[j].haveLoad = true;
     }
 }
 

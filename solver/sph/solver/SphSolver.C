@@ -105,23 +105,10 @@ void SphSolver::setBodies(RigidBodies b)
 
 void SphSolver::requestPatchLoads(const std::vector<std::string>& patches, const std::string& where)
 {
-    const auto& groups = d_.info.groupNames;
     for (const auto& name : patches)
     {
-        const auto it = std::find(groups.begin(), groups.end(), name);
-        if (it == groups.end())
-        {
-            std::string list;
-            for (const auto& g : groups) list += " " + g;
-            throw FatalError(where + ": no wall patch '" + name + "' in the state file; patches:"
-                             + (list.empty() ? std::string(" none") : list));
-        }
-        const auto g = static_cast<std::size_t>(it - groups.begin());
-        if (g < d_.bodyOfGroup.size() && d_.bodyOfGroup[g] >= 0)
-            throw FatalError(where + ": patch '" + name + "' belongs to rigid body '"
-                             + d_.bodies[static_cast<std::size_t>(d_.bodyOfGroup[g])].name
-                             + "': its load is the body's (forces with body "
-                             + d_.bodies[static_cast<std::size_t>(d_.bodyOfGroup[g])].name + ";)");
+        const std::string problem = d_.patchLoadProblem(name);
+        if (!problem.empty()) throw FatalError(where + ": " + problem);
         if (std::find(loadedPatches_.begin(), loadedPatches_.end(), name) == loadedPatches_.end())
             loadedPatches_.push_back(name);
     }
@@ -154,26 +141,8 @@ void SphSolver::setLoadSlots()
 void SphSolver::collectPatchLoads()
 {
     if (d_.patchLoads.empty()) return;
-    const auto& P = d_.p;
-    const std::size_t nb = d_.bodies.size(), np = d_.patchLoads.size();
-    const std::size_t stride = bodyLoad::size * d_.nLoadSlots;
-    std::vector<double> sum(bodyLoad::size * np, 0.0);
-    for (std::size_t a = 0; a < P.size(); ++a)
-    {
-        if (!P.isFluid(a)) continue;
-        const double* s = d_.loadShare.data() + a * stride + bodyLoad::size * nb;
-        for (std::size_t q = 0; q < sum.size(); ++q) sum[q] += P.m[a] * s[q];
-    }
-    for (std::size_t j = 0; j < np; ++j)
-    {
-        // the wall's load is the reaction: minus what its particles gave the fluid
-        const double* s = sum.data() + bodyLoad::size * j;
-        PatchLoad& l = d_.patchLoads[j];
-        l.forcePressure = {-s[bodyLoad::pressureX], -s[bodyLoad::pressureY]};
-        l.forceViscous = {-s[bodyLoad::viscousX], -s[bodyLoad::viscousY]};
-        l.momentPressure = -s[bodyLoad::momentPressure];
-        l.momentViscous = -s[bodyLoad::momentViscous];
-    }
+    const std::vector<double> sum = d_.sumLoadShares(d_.bodies.size(), d_.patchLoads.size());
+    for (std::size_t j = 0; j < d_.patchLoads.size(); ++j) setReactionLoad(d_.patchLoads[j], sum.data() + bodyLoad::size * j);
     d_.havePatchLoads = true;
 }
 
