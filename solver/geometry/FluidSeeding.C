@@ -53,6 +53,17 @@ Region readRegion(const Dictionary& regionsDict, const std::string& name, const 
     {
         rd.fatal("surface", e.what());
     }
+    // a bow-tie outline: the even-odd fill would seed its lobes without a word
+    // (before 2026-12-24); gmsh could not mesh such a surface either
+    for (const auto& loop : r.polygon->loops())
+        if (const auto x = selfCrossing(loop))
+        {
+            char buf[96];
+            std::snprintf(buf, sizeof buf, "(%g %g)", (*x)[0], (*x)[1]);
+            rd.fatal("surface", "the outline of physical surface '" + r.surface + "' of "
+                                    + geometry.file().string() + " crosses itself at " + buf
+                                    + ": fix its curve loop (a self-intersecting loop is not a region)");
+        }
     const std::optional<Vector2> origin =
         rd.found("latticeOrigin") ? std::optional<Vector2>(rd.get<Vector2>("latticeOrigin")) : defaultOrigin;
     r.points = seedLattice(*r.polygon, dx, origin);

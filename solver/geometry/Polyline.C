@@ -201,4 +201,38 @@ SegmentIndex::Hit SegmentIndex::closest(const Vector2& p) const
     return best;
 }
 
+std::optional<Vector2> selfCrossing(const Polyline& line)
+{
+    // without repeated and straight-on vertices (a zero-length segment would make its
+    // two neighbours meet)
+    const double tol = 1e-12 * std::max(1.0, line.bounds().diagonal());
+    const Polyline loop = simplified(line, tol);
+    const std::size_t n = loop.nSegments();
+    if (n < 4) return std::nullopt;
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        const Vector2 a = loop.segmentStart(i), b = loop.segmentEnd(i);
+        const double ax0 = std::min(a[0], b[0]) - tol, ax1 = std::max(a[0], b[0]) + tol;
+        const double ay0 = std::min(a[1], b[1]) - tol, ay1 = std::max(a[1], b[1]) + tol;
+        for (std::size_t j = i + 2; j < n; ++j)
+        {
+            if (loop.closed && i == 0 && j == n - 1) continue;   // neighbours across the closing vertex
+            const Vector2 c = loop.segmentStart(j), e = loop.segmentEnd(j);
+            if (std::max(c[0], e[0]) < ax0 || std::min(c[0], e[0]) > ax1 || std::max(c[1], e[1]) < ay0
+                || std::min(c[1], e[1]) > ay1)
+                continue;
+            const Vector2 r = b - a, q = e - c;
+            const double den = cross(r, q);
+            if (std::abs(den) <= tol * (norm(r) + norm(q))) continue;   // parallel
+            // a proper crossing, inside both segments: loops that only touch at a vertex
+            // (a hole's corner on the outline, chained into one loop) are regions still
+            const Vector2 ac = c - a;
+            const double t = cross(ac, q) / den, u = cross(ac, r) / den;
+            const double eps = 1e-9;
+            if (t > eps && t < 1 - eps && u > eps && u < 1 - eps) return a + t * r;
+        }
+    }
+    return std::nullopt;
+}
+
 } // namespace sph

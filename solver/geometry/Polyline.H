@@ -16,6 +16,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <limits>
+#include <optional>
 #include <unordered_map>
 #include <vector>
 
@@ -84,6 +85,13 @@ SegmentProjection projectOnSegment(const Vector2& p, const Vector2& a, const Vec
 //  the polyline goes straight on (|sin(turn angle)| < sinTol, turn angle
 //  below 90 degrees). End points of open polylines are kept.
 Polyline simplified(const Polyline& line, double tol, double sinTol = 1e-8);
+
+//- Where a closed polyline crosses itself (two segments that are not
+//  neighbours along it cross inside both: a bow-tie outline), the first such
+//  point; nothing for a simple loop, nor where it only touches itself at a
+//  vertex (a hole's corner on the outline, chained into one loop). O(n^2) over the segments, with a bounding-box
+//  test first (fine for the few thousand segments of a meshed outline).
+std::optional<Vector2> selfCrossing(const Polyline& loop);
 
 //- Uniform grid over the segments of a set of polylines
 class SegmentIndex

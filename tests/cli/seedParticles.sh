@@ -167,4 +167,18 @@ expect 0 "End" "$bin/seedParticles" -case "$c" -dx 0.05
 import h5py; f = h5py.File('$c/0/particles.h5', 'r')
 k = f['particles/kind'][:]; assert (k == 0).sum() == 240, (k == 0).sum(); assert f.attrs['dx'] == 0.05
 "
+# a bow-tie water outline (its loop crosses itself): an error naming the surface and the crossing
+# (before 2026-12-24 its two lobes were seeded without a word)
+cat >"$c/constant/geometry/bowtie.geo" <<'GEO'
+Point(1) = {0, 0, 0}; Point(2) = {1, 1, 0}; Point(3) = {1, 0, 0}; Point(4) = {0, 1, 0};
+Line(1) = {1, 2}; Line(2) = {2, 3}; Line(3) = {3, 4}; Line(4) = {4, 1};
+Curve Loop(1) = {1, 2, 3, 4}; Plane Surface(1) = {1};
+Physical Surface("water") = {1};
+GEO
+printf 'geometry "constant/geometry/bowtie.geo";
+regions { water { surface water; phase water; } }
+' >"$c/system/seedDict"
+expect 1 "seedDict:2: .*physical surface 'water' of .*bowtie.geo crosses itself at \(0.5 0.5\)" \
+    "$bin/seedParticles" -case "$c"
+
 echo "seedParticles CLI test passed"

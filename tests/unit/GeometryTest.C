@@ -166,6 +166,38 @@ TEST(Polyline, simplifiedRemovesCollinearPointsOnly)
     EXPECT_EQ(simplified(open, 1e-12).points.size(), 3u);
 }
 
+// selfCrossing: a bow-tie's crossing point is found; a square, a 200-gon, a loop with a
+// repeated vertex and a loop that only touches itself at a vertex (a hole's corner on the
+// outline, chained into one loop by GmshGeometry) are not crossings.
+TEST(Polyline, selfCrossingFindsBowTiesOnly)
+{
+    Polyline bow;
+    bow.closed = true;
+    bow.points = {{0, 0}, {1, 1}, {1, 0}, {0, 1}};
+    const auto x = selfCrossing(bow);
+    ASSERT_TRUE(x.has_value());
+    EXPECT_NEAR((*x)[0], 0.5, 1e-12);
+    EXPECT_NEAR((*x)[1], 0.5, 1e-12);
+
+    Polyline sq;
+    sq.closed = true;
+    sq.points = {{0, 0}, {0.5, 0}, {1, 0}, {1, 1}, {1, 1}, {0, 1}};
+    EXPECT_FALSE(selfCrossing(sq).has_value());
+    Polyline ring;
+    ring.closed = true;
+    for (int i = 0; i < 200; ++i)
+    {
+        const double a = 2.0 * std::numbers::pi * i / 200.0;
+        ring.points.push_back({std::cos(a), std::sin(a)});
+    }
+    EXPECT_FALSE(selfCrossing(ring).has_value());
+    // outline (0,0)-(2,0)-(2,2)-(0,2) chained with a triangle hole whose corner touches (1,0)
+    Polyline touch;
+    touch.closed = true;
+    touch.points = {{0, 0}, {1, 0}, {1.3, 0.5}, {0.7, 0.5}, {1, 0}, {2, 0}, {2, 2}, {0, 2}};
+    EXPECT_FALSE(selfCrossing(touch).has_value());
+}
+
 TEST(SegmentIndex, closestPointMatchesBruteForce)
 {
     Polyline l;
