@@ -38,7 +38,8 @@ void checkSamples(const SeriesBlock& in, const ChebyshevFilterSettings& settings
                                  + ", expected a finite number");
             if (std::isnan(v) && !settings.skipNaN)
                 throw FatalError(at(source, in.line(i)) + "column '" + in.valueName(k)
-                                 + "' is NaN (use -skipNaN to drop NaN samples before resampling)");
+                                 + "' is NaN (a dry probe: use -fillNaN VALUE to read it as VALUE, e.g. 0 Pa "
+                                   "gauge, or -skipNaN to drop NaN samples before resampling)");
         }
     }
     if (n < 2)
@@ -156,6 +157,8 @@ void ChebyshevFilterSettings::check() const
         throw UsageError("give either -order and -cutoff, or -passband and -stopband (with -attenuation), not both");
     if (!byOrder && !byBands)
         throw UsageError("no filter given: use -order N -cutoff Hz, or -passband Hz -stopband Hz");
+    if (fillNaN && skipNaN) throw UsageError("give either -fillNaN VALUE or -skipNaN, not both");
+    if (fillNaN && !std::isfinite(*fillNaN)) throw UsageError("-fillNaN: expected a finite value");
     if (byOrder)
     {
         if (order == 0) throw UsageError("-cutoff needs -order N (the filter order)");
@@ -193,8 +196,19 @@ SeriesBlock filterSeriesBlock(const SeriesBlock& in, const ChebyshevFilterSettin
                               const std::string& source, const std::string& blockName, std::ostream& log,
                               FilteredBlockInfo* info)
 {
-    const std::size_t n = in.nRows();
     const std::string where = blockName.empty() ? source : blockName;
+    if (settings.fillNaN)
+    {
+        // a dry probe reads the ambient value: the filter then runs over the whole record
+        SeriesBlock filled = in;
+        for (auto& column : filled.values)
+            for (double& v : column)
+                if (std::isnan(v)) v = *settings.fillNaN;
+        ChebyshevFilterSettings s = settings;
+        s.fillNaN.reset();
+        return filterSeriesBlock(filled, s, source, blockName, log, info);
+    }
+    const std::size_t n = in.nRows();
 
     // 1. checks
     checkSamples(in, settings, source, where);

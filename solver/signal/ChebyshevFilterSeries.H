@@ -21,6 +21,12 @@
        times before the column's first or after its last finite sample stay
        NaN (a probe that is dry at the start), the filter running over the
        span between; a column with no finite sample stays NaN (warning).
+       With fillNaN v every NaN sample is v before step 1 (a dry pressure
+       probe reads the ambient pressure) and the filter runs over the whole
+       record. Why (issue 13): with skipNaN a record starts at its first wet
+       sample, and the zero-phase filter's start-up there leaves the filtered
+       value about equal to that one raw sample, at the wetting instant a
+       spike; the "first peak" read from it measured the spike.
   The output block has the input's header lines plus one comment line (what
   filter, which mode, the grid step and where it came from), and rows on the
   grid.
@@ -32,6 +38,7 @@
 #include "UniformResampling.H"
 
 #include <istream>
+#include <optional>
 #include <ostream>
 #include <string>
 
@@ -51,6 +58,10 @@ struct ChebyshevFilterSettings
 
     bool causal = false;            //!< else zero-phase forward-backward
     bool skipNaN = false;
+    //- Replace NaN samples by this value before anything else (a dry probe
+    //  reads the ambient pressure: 0 Pa gauge, or the background pressure),
+    //  so the filter runs over the whole record; excludes skipNaN
+    std::optional<double> fillNaN;
     double dt = 0;                  //!< grid step [s]; 0: the median interval
 
     //- UsageError unless exactly one design (order + cutoff, or passband +

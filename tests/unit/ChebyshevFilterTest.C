@@ -520,6 +520,57 @@ TEST(ChebyshevFilter, SkipNaNKeepsDrySpansAndBridgesGaps)
     EXPECT_NEAR(b[0].values[1][1005], std::cos(2 * pi * 1.005), 0.15);
 }
 
+// The impact metric (issue 13): a dry probe (NaN) wets at t_w with a one-sample spike of 3 A
+// (the wetting instant), then feels a smooth impact A exp(-((t - 0.6)/0.08)^2). With -fillNaN 0
+// (dry = 0 Pa gauge, the whole record filtered by the paper's 10/20 Hz filter) the filtered peak
+// does not depend on where the dry stretch ends: within 1 % of A's filtered peak for t_w = 0.3,
+// 0.35, 0.4 s (the spike, 1 ms wide, passes the 10 Hz filter at about 3 A x 0.02). With
+// -skipNaN the record starts at the spike and the zero-phase filter's start-up returns about
+// that sample: the "peak" is the spike (> 2 A), the artefact the tutorials' first-peak figures
+// measured before 2026-12-24.
+TEST(ChebyshevFilter, FilledDryStretchGivesAnImpactPeakIndependentOfTheWetting)
+{
+    const double A = 5000.0;
+    auto record = [&](double tw, bool spike) {
+        std::ostringstream os;
+        os << "# Time p\n";
+        for (int i = 0; i < 2000; ++i)
+        {
+            const double t = i * 1e-3;
+            const bool dry = t < tw - 1e-9;
+            const bool first = !dry && t < tw + 0.5e-3;
+            const double v = A * std::exp(-std::pow((t - 0.6) / 0.08, 2)) + (first && spike ? 3 * A : 0.0);
+            os << t << " " << (dry ? std::string("nan") : std::to_string(v)) << "\n";
+        }
+        return os.str();
+    };
+    auto peak = [&](const std::string& text, const ChebyshevFilterSettings& st) {
+        std::istringstream is(runStream(text, st));
+        const auto b = readSeriesBlocks(is, "out");
+        double m = -1e300;
+        for (double v : b.at(0).values[0]) if (std::isfinite(v)) m = std::max(m, v);
+        return m;
+    };
+    auto fill = paperSettings();
+    fill.fillNaN = 0.0;
+    const double ref = peak(record(0.0, false), fill);   // the smooth impact alone, never dry
+    EXPECT_GT(ref, 0.8 * A);
+    for (double tw : {0.3, 0.35, 0.4})
+    {
+        EXPECT_NEAR(peak(record(tw, true), fill) / ref, 1.0, 0.01) << "t_w = " << tw;
+        auto skip = paperSettings();
+        skip.skipNaN = true;
+        EXPECT_GT(peak(record(tw, true), skip), 2 * A) << "t_w = " << tw << ": the skipNaN artefact";
+    }
+    const std::string both = errorOf([&] {
+        auto s = paperSettings();
+        s.skipNaN = true;
+        s.fillNaN = 0.0;
+        s.check();
+    });
+    EXPECT_TRUE(contains(both, "not both")) << both;
+}
+
 TEST(ChebyshevFilter, BadInputMessagesNameTheLine)
 {
     const auto s = paperSettings();

@@ -81,6 +81,24 @@ TEST(Solver, DensityDiffusionWithoutHydrostaticCorrectionDrifts)
     EXPECT_GT(std::abs(bottomWallPressure(s, 0.4) / ref - 1.0), 0.005);
 }
 
+// Adami et al. (2012), eq. 27: the same still column; the bottom wall's layer-0 particles,
+// carried back to the wall surface as for the other treatment, read rho g H within the same 2 %
+// (the extrapolation is hydrostatic by construction), spurious speeds below 2 % of sqrt(gH),
+// and no fluid particle below or beside the walls.
+TEST(Solver, StillWaterStaysHydrostaticAdami)
+{
+    SphSolver s = sphtest::makeTankSolver(0.02, "Adami2012");
+    run(s, 1.0);
+    const double H = 0.3, ref = 1000 * 9.81 * H;
+    EXPECT_NEAR(bottomWallPressure(s, 0.4) / ref, 1.0, 0.02);
+    EXPECT_LT(maxFluidSpeed(s), 0.02 * std::sqrt(9.81 * H));
+    const auto& P = s.particles();
+    for (std::size_t i = 0; i < P.size(); ++i)
+        if (P.kind[i] == 0) { ASSERT_GT(P.y[i], 0.0); ASSERT_GT(P.x[i], 0.0); ASSERT_LT(P.x[i], 0.4); }
+    std::cout << "Adami2012: bottom wall p / rho g H = " << bottomWallPressure(s, 0.4) / ref << ", max speed "
+              << maxFluidSpeed(s) << " m/s\n";
+}
+
 TEST(Solver, StillWaterStaysPutDynamicBoundary)
 {
     SphSolver s = sphtest::makeTankSolver(0.02, "dynamic");

@@ -146,7 +146,8 @@ TEST(SphSchemes, ProjectionDistanceIsThePressureInterpolationBoundarys)
     const auto& pb = dynamic_cast<const PressureInterpolationBoundary_Gong2016&>(*b.boundary);
     EXPECT_DOUBLE_EQ(pa.projectionDistance(), 3.0);
     EXPECT_DOUBLE_EQ(pb.projectionDistance(), 2.0);
-    EXPECT_EQ(BoundaryTreatment::table().types(), (std::vector<std::string>{"dynamic", "pressureInterpolation"}));
+    EXPECT_EQ(BoundaryTreatment::table().types(),
+              (std::vector<std::string>{"dynamic", "pressureInterpolation", "Adami2012"}));
 }
 
 TEST(SphSchemes, EveryFamilyHasATable)

@@ -51,7 +51,8 @@ Description
     entry, a row with another number of values, a time that does not
     increase, a NaN sample (probes write nan where they are dry; -skipNaN
     drops them before resampling: gaps are interpolated across, grid times
-    before a column's first or after its last finite sample stay nan).
+    before a column's first or after its last finite sample stay nan;
+    -fillNaN VALUE reads them as VALUE).
     Also errors: fewer samples than the filter needs (its effective
     length; the message says how many), a cut-off or stopband at or above
     the Nyquist frequency 1/(2 dt) (the message gives it). Nothing is
@@ -69,7 +70,7 @@ Description
 Usage
     chebyshevFilter (-order N -cutoff HZ | -passband HZ -stopband HZ
                     [-attenuation DB]) [-ripple DB] [-causal] [-dt S]
-                    [-skipNaN] [-output FILE] [FILE | -]
+                    [-skipNaN | -fillNaN VALUE] [-output FILE] [FILE | -]
 
     -order N          filter order (1 to 40), with -cutoff
     -cutoff HZ        cut-off w0 of eq. (A1): the edge of the ripple band
@@ -83,6 +84,13 @@ Usage
                       input's own times if regular, else the median
                       interval)
     -skipNaN          drop NaN samples before resampling
+    -fillNaN VALUE    read NaN samples as VALUE before anything else: a dry
+                      pressure probe reads the ambient pressure (0 Pa gauge,
+                      or the background pressure), and the filter runs over
+                      the whole record. Use it for impact peaks: with
+                      -skipNaN a record starts at its first wet sample, and
+                      the zero-phase filter's start-up there returns about
+                      that one raw sample (at the wetting instant a spike)
     -output FILE      write FILE (atomically) instead of stdout
 
     Exit status: 0 success, 1 fatal error (missing or bad input file), 2
@@ -144,6 +152,7 @@ int main(int argc, char** argv)
         {"causal", "", "One forward pass instead of the zero-phase default"},
         {"dt", "s", "Grid step (default: regular input as is, else the median interval)"},
         {"skipNaN", "", "Drop NaN samples before resampling (else NaN is an error)"},
+        {"fillNaN", "VALUE", "Read NaN samples (a dry probe) as VALUE, e.g. 0 Pa gauge: the whole record is filtered"},
         {"output", "file", "Write this file (atomically) instead of stdout"},
     };
     return runApplication(argc, argv, applicationUsage, options, [](const ArgList& args) {
@@ -163,6 +172,7 @@ int main(int argc, char** argv)
         s.rippleDb = args.getOrDefault<double>("ripple", 1.0);
         s.causal = args.found("causal");
         s.skipNaN = args.found("skipNaN");
+        if (args.found("fillNaN")) s.fillNaN = args.getOrDefault<double>("fillNaN", 0.0);
         s.dt = args.getOrDefault<double>("dt", 0.0);
         if (args.found("order") && s.order == 0) throw UsageError("-order 0: expected 1 to 40");
         if (args.found("cutoff") && s.cutoff == 0) throw UsageError("-cutoff 0: expected > 0 Hz");

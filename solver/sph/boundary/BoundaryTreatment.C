@@ -1,6 +1,7 @@
 #include "BoundaryTreatment.H"
 
 #include "DynamicBoundary_GomezGesteira2004.H"
+#include "ExtrapolationBoundary_Adami2012.H"
 #include "PressureInterpolationBoundary_Gong2016.H"
 
 namespace sph
@@ -11,6 +12,7 @@ const BoundaryTreatment::Table& BoundaryTreatment::table()
     static const Table t("boundary", {
         Table::model<DynamicBoundary_GomezGesteira2004>(),
         Table::model<PressureInterpolationBoundary_Gong2016>(),
+        Table::model<ExtrapolationBoundary_Adami2012>(),
     });
     return t;
 }

@@ -7,6 +7,8 @@
 
   - dynamic               DynamicBoundary_GomezGesteira2004.H
   - pressureInterpolation PressureInterpolationBoundary_Gong2016.H (default)
+  - Adami2012             ExtrapolationBoundary_Adami2012.H (each wall particle
+                          from the fluid in its kernel support, eq. 27)
 
   Each treatment reads its own coefficients from the `boundary` dictionary
   in its constructor (and owns their defaults); `minWallDistance` there is

@@ -29,13 +29,19 @@ TS = np.sqrt(H / G)        # 0.2473 s
 dx = float(sphtools.dictionary_value(".", "system/sphSchemes.variant", "particleSpacing")
            or sphtools.dictionary_value(".", "system/sphSchemes", "particleSpacing"))
 
+# background pressure chi: the probes record the absolute p = chi + gauge; the metric is gauge
+# pressure with a dry probe at 0 Pa gauge (issue 13; before 2026-12-24 dry probes counted 0
+# absolute, so -paper's chi = 1000 Pa entered the wet samples only)
+chi = float(sphtools.dictionary_value(".", "constant/phaseProperties.variant", "backgroundPressure")
+            or sphtools.dictionary_value(".", "constant/phaseProperties", "backgroundPressure") or 0.0)
+
 _, gauges = sphtools.postprocessing(".", "gauges", "height")
 _, pw = sphtools.postprocessing(".", "wallPressure", "p")
 ts = gauges[:, 0] / TS
 h1, h2 = gauges[:, 1] / H, gauges[:, 2] / H
 tp = pw[:, 0] / TS
 # the sensor-face average of the probes (the 90 mm transducer integrates over its face)
-p = np.nanmean(np.where(np.isfinite(pw[:, 1:]), pw[:, 1:], 0.0), axis=1) / (RHO * G * H)
+p = np.mean(np.where(np.isfinite(pw[:, 1:]), pw[:, 1:] - chi, 0.0), axis=1) / (RHO * G * H)
 
 zhou = sphtools.zhou1999_data()
 e1t, e1 = zhou["h1"]
@@ -58,7 +64,8 @@ h2_rms = rms(e2t, e2, 2.3, 6.3)
 filtered = os.path.join("postProcessing", "wallPressure", "0", "p.filtered")
 if os.path.exists(filtered):
     _, pf = sphtools.read_probe_file(filtered)
-    ps = np.interp(pw[:, 0], pf[:, 0], np.nanmean(np.where(np.isfinite(pf[:, 1:]), pf[:, 1:], 0.0), axis=1)) / (RHO * G * H)
+    # filtered over the whole record, dry samples read as chi (chebyshevFilter -fillNaN chi)
+    ps = np.interp(pw[:, 0], pf[:, 0], np.mean(pf[:, 1:] - chi, axis=1)) / (RHO * G * H)
     filter_label = "Chebyshev 10/20 Hz (the paper's filter)"
 else:
     win = max(1, int(round(0.01 / max(np.median(np.diff(pw[:, 0])), 1e-9))))

@@ -48,10 +48,19 @@ e2t, e2 = zhou["h2"]
 ept, ep = zhou["p"]
 
 
+def background_pressure(case):
+    """chi of constant/phaseProperties (its .variant first): the probes record p = chi + gauge."""
+    return float(sphtools.dictionary_value(case, "constant/phaseProperties.variant", "backgroundPressure")
+                 or sphtools.dictionary_value(case, "constant/phaseProperties", "backgroundPressure") or 0.0)
+
+
 def load(case):
     _, g = sphtools.postprocessing(case, "gauges", "height")
     _, pw = sphtools.postprocessing(case, "wallPressure", "p")
-    p = np.nanmean(np.where(np.isfinite(pw[:, 1:]), pw[:, 1:], 0.0), axis=1) / (RHO * G * H)
+    # gauge pressure, a dry probe at 0 Pa gauge (issue 13; before 2026-12-24 the wet samples
+    # kept chi = 1000 Pa, 0.17 rho g H, and dry ones counted 0)
+    chi = background_pressure(case)
+    p = np.mean(np.where(np.isfinite(pw[:, 1:]), pw[:, 1:] - chi, 0.0), axis=1) / (RHO * G * H)
     return {"ts": g[:, 0] / TS, "h1": g[:, 1] / H, "h2": g[:, 2] / H, "tp": pw[:, 0] / TS, "p": p}
 
 
@@ -93,7 +102,9 @@ def cavity_closure(case, window=0.25, fraction=0.25, after_span=1.0):
         return None, out
     names, c = sphtools.postprocessing(case, "cavity", "cavity.dat")
     cav = {"ts": c[:, 0] / TS, "n": c[:, 1], "volume": c[:, 2], "v1": c[:, names.index("volume_1")],
-           "p1": c[:, names.index("p_1")], "x1": c[:, names.index("x_1")], "y1": c[:, names.index("y_1")]}
+           # gauge pressure (the record is chi + gauge)
+           "p1": c[:, names.index("p_1")] - background_pressure(case), "x1": c[:, names.index("x_1")],
+           "y1": c[:, names.index("y_1")]}
     closed = cav["n"] > 0
     for i in np.nonzero(closed)[0]:
         sel = (cav["ts"] >= cav["ts"][i]) & (cav["ts"] <= cav["ts"][i] + window)
