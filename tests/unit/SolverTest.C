@@ -99,6 +99,37 @@ TEST(Solver, StillWaterStaysHydrostaticAdami)
               << maxFluidSpeed(s) << " m/s\n";
 }
 
+// boundary { mirrorVelocity on; }: the fluid's continuity sees wall neighbours at the mirrored
+// velocity 2 u_w - u_a. With all the water moving down at 0.1 m/s (no relative motion inside the
+// fluid) the density rate is the walls' share alone, so it is exactly twice the paper's where a
+// wall is in reach and 0 for both elsewhere; the dynamic boundary refuses the option.
+TEST(Solver, MirroredWallVelocityDoublesTheWallShareOfContinuity)
+{
+    std::vector<double> rate[2];
+    for (int mirror = 0; mirror < 2; ++mirror)
+    {
+        SphSolver s = sphtest::makeTankSolver(0.02, std::string("pressureInterpolation; mirrorVelocity ")
+                                                        + (mirror ? "on" : "off"));
+        auto& P = const_cast<ParticleSet&>(s.particles());
+        for (std::size_t i = 0; i < P.size(); ++i)
+            if (P.kind[i] == 0) P.v[i] = -0.1;
+        s.preSolve();
+        s.boundaryPressure();
+        s.forces();
+        for (std::size_t i = 0; i < P.size(); ++i)
+            if (P.kind[i] == 0) rate[mirror].push_back(P.drho[i]);
+    }
+    ASSERT_EQ(rate[0].size(), rate[1].size());
+    std::size_t nWall = 0;
+    for (std::size_t k = 0; k < rate[0].size(); ++k)
+    {
+        if (rate[0][k] != 0.0) ++nWall;
+        EXPECT_NEAR(rate[1][k], 2.0 * rate[0][k], 1e-12 * std::abs(rate[0][k]) + 1e-300) << k;
+    }
+    EXPECT_GT(nWall, 20u);   // the rows next to the floor and the side walls
+    EXPECT_THROW(sphtest::makeTankSolver(0.02, "dynamic; mirrorVelocity on"), FatalError);
+}
+
 TEST(Solver, StillWaterStaysPutDynamicBoundary)
 {
     SphSolver s = sphtest::makeTankSolver(0.02, "dynamic");

@@ -19,7 +19,15 @@ const BoundaryTreatment::Table& BoundaryTreatment::table()
 
 std::unique_ptr<BoundaryTreatment> BoundaryTreatment::New(const Dictionary& sphSchemes)
 {
-    return table().select(sphSchemes, "boundary", PressureInterpolationBoundary_Gong2016::typeName, commonKeys());
+    auto b = table().select(sphSchemes, "boundary", PressureInterpolationBoundary_Gong2016::typeName, commonKeys());
+    if (const Dictionary* d = sphSchemes.findDict("boundary"))
+    {
+        b->setMirrorVelocity(d->getOrDefault<bool>("mirrorVelocity", false));
+        if (b->mirrorVelocity() && b->wallsIntegrateDensity())
+            d->fatal("mirrorVelocity", "not with boundary type " + b->name()
+                                           + ": its wall particles follow their own continuity equation");
+    }
+    return b;
 }
 
 } // namespace sph

@@ -12,7 +12,8 @@
 
   Each treatment reads its own coefficients from the `boundary` dictionary
   in its constructor (and owns their defaults); `minWallDistance` there is
-  WallPenetrationGuard's, whatever the type. A treatment whose wall
+  WallPenetrationGuard's, whatever the type, and `mirrorVelocity` (below)
+  the continuity equation's. A treatment whose wall
   particles follow the continuity equation says so (wallsIntegrateDensity):
   the pair loop then sums continuity for them too (ContinuityWithWalls).
 
@@ -36,7 +37,7 @@ public:
     //- type -> constructor, one line per treatment (BoundaryTreatment.C)
     static const Table& table();
     //- The keys of `boundary` that belong to no treatment
-    static std::vector<std::string> commonKeys() { return {"type", "minWallDistance"}; }
+    static std::vector<std::string> commonKeys() { return {"type", "minWallDistance", "mirrorVelocity"}; }
     //- The treatment of `boundary` in system/sphSchemes (the default
     //  treatment if there is none), its coefficients read and checked
     static std::unique_ptr<BoundaryTreatment> New(const Dictionary& sphSchemes);
@@ -50,6 +51,16 @@ public:
     virtual void updateWalls(SolverData&) = 0;
     //- Whether wall densities follow the continuity equation (eq. 3)
     virtual bool wallsIntegrateDensity() const = 0;
+
+    //- boundary { mirrorVelocity on; } (common key, default off: the paper's):
+    //  the fluid's continuity sees wall neighbours at the velocity mirrored
+    //  through the wall's (Continuity_ColagrossiLandrini2003.H); refused with
+    //  a treatment whose walls follow continuity themselves (dynamic)
+    bool mirrorVelocity() const { return mirrorVelocity_; }
+    void setMirrorVelocity(bool on) { mirrorVelocity_ = on; }
+
+private:
+    bool mirrorVelocity_ = false;
 };
 
 } // namespace sph

@@ -15,6 +15,14 @@
                        Gomez-Gesteira & Dalrymple (2004), whose wall particles
                        sum over all their neighbours with their own m and rho.
 
+  Mirrored wall velocity (boundary { mirrorVelocity on; }, beyond the paper,
+  issue 13): a fluid particle sees a wall neighbour b at the velocity
+  mirrored through the wall's, u_b -> 2 u_w - u_a, so u_ab = 2 (u_a - u_w):
+  the wall compresses an approaching particle as a fluid particle moving
+  the other way would (Adami et al. 2012 use the same mirror for their
+  wall; English et al. 2022's mDBC its normal part). Off (default): the
+  wall's own velocity, the paper's eq. (3).
+
   Reference: A. Colagrossi, M. Landrini (2003), Numerical simulation of
   interfacial flows by smoothed particle hydrodynamics, J. Comput. Phys. 191,
   448-475; K. Gong et al. (2016), J. Fluids Struct. 65, 155-179, eq. (3).
@@ -32,12 +40,17 @@ struct Continuity
     struct Local { double sum = 0.0; };
 
     double* drho;
+    double wallExtra;   //!< 1: mirrored wall velocity (u_ab doubled for wall neighbours), 0: the paper's
 
-    explicit Continuity(SolverData& d) : drho(d.p.drho.data()) {}
+    explicit Continuity(SolverData& d, bool mirrorWallVelocity = false)
+    :   drho(d.p.drho.data()), wallExtra(mirrorWallVelocity ? 1.0 : 0.0) {}
 
     SPH_PAIR_INLINE void pair(const PairParticle&, const Pair& q, Local& l, SharedSums&) const
     {
-        l.sum += q.mb / q.rb * q.F * q.urdot;   // (m_b/rho_b) u_ab . grad W, grad W = F r_ab
+        // (m_b/rho_b) u_ab . grad W, grad W = F r_ab; a (fluid: onWalls false) particle's
+        // wall neighbour mirrored: u_ab = 2 (u_a - u_w)
+        const double mirror = 1.0 + (q.wall ? wallExtra : 0.0);
+        l.sum += mirror * q.mb / q.rb * q.F * q.urdot;
     }
     SPH_PAIR_INLINE void fluid(const PairParticle& a, const Local& l) const { drho[a.i] = a.rho * l.sum; }
     SPH_PAIR_INLINE void wall(const PairParticle& a, const Local&) const { drho[a.i] = 0.0; }
@@ -46,7 +59,9 @@ struct Continuity
 struct ContinuityWithWalls : Continuity
 {
     static constexpr bool onWalls = true;
-    using Continuity::Continuity;
+    //- the dynamic boundary: no mirror (its walls follow their own continuity;
+    //  BoundaryTreatment refuses mirrorVelocity with it)
+    explicit ContinuityWithWalls(SolverData& d) : Continuity(d, false) {}
 
     SPH_PAIR_INLINE void wall(const PairParticle& a, const Local& l) const { drho[a.i] = a.rho * l.sum; }
 };

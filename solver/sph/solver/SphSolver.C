@@ -240,6 +240,7 @@ void SphSolver::forces()
     PairTermSelection terms;
     terms.wallPhaseStates = multiPhase_;
     terms.wallContinuity = models_.boundary->wallsIntegrateDensity();
+    terms.mirrorWallVelocity = models_.boundary->mirrorVelocity();
     terms.laminar = laminar_ ? models_.laminar.get() : nullptr;
     terms.wallLoads = d_.nLoadSlots > 0;
     terms.viscosity = models_.viscosity.get();
