@@ -33,7 +33,20 @@ struct Fd
     ~Fd() { if (fd >= 0) ::close(fd); }
 };
 
-//- fsync a directory; some file systems refuse it (EINVAL): not an error
+//- 0644 less the process's umask (what open(..., 0644) would give; mkstemp
+//  makes 0600). The umask is read once (umask() sets it while reading).
+mode_t defaultMode()
+{
+    static const mode_t mode = [] {
+        const mode_t mask = ::umask(0);
+        ::umask(mask);
+        return static_cast<mode_t>(0644 & ~mask);
+    }();
+    return mode;
+}
+
+//- fsync a directory (best effort: the rename is done; some file systems
+//  refuse a directory fsync, EINVAL)
 void syncDirectory(const fs::path& dir)
 {
     const int fd = ::open(dir.empty() ? "." : dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
@@ -57,17 +70,16 @@ void writeFileAtomically(const fs::path& file, const void* data, std::size_t n, 
                          std::optional<fs::perms> permissions)
 {
     const std::string name = shownAs.empty() ? file.string() : shownAs;
-    const fs::path tmp = temporaryName(file);
-    // A leftover temporary (a killed run) or a link planted in the case:
-    // removed, never followed.
-    if (::unlink(tmp.c_str()) != 0 && errno != ENOENT)
-        throw FatalError(name + ": cannot remove the old temporary '" + tmp.string()
-                         + "': " + systemReason(errno));
+    // a temporary of its own (mkstemp: a new file, O_EXCL, never through a link planted in
+    // the case; two writers of the same file cannot take each other's temporary)
+    std::string tmpl = temporaryName(file).string() + ".XXXXXX";
     Fd out;
-    out.fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0644);
+    out.fd = ::mkstemp(tmpl.data());
     if (out.fd < 0)
-        throw FatalError(name + ": cannot create '" + tmp.string() + "': " + systemReason(errno));
-    if (permissions) ::fchmod(out.fd, static_cast<mode_t>(*permissions) & 07777);
+        throw FatalError(name + ": cannot create a temporary '" + tmpl + "': " + systemReason(errno));
+    const fs::path tmp = tmpl;
+    ::fcntl(out.fd, F_SETFD, FD_CLOEXEC);
+    ::fchmod(out.fd, permissions ? static_cast<mode_t>(*permissions) & 07777 : defaultMode());
 
     auto failed = [&](const std::string& what, int err) {
         ::close(out.fd);

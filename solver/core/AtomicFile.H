@@ -4,12 +4,13 @@
   Writing a file so that a reader never sees a torn one and a failed write
   is an error, not a crash:
 
-  - writeFileAtomically(file, bytes): the bytes go to "<file>.tmp" (any old
-    file or link of that name is removed first and the new one created with
-    O_EXCL | O_NOFOLLOW, so a link planted in a case cannot redirect the
-    write outside it), are fsync'ed, and the temporary is renamed over
-    <file>; the directory is fsync'ed after the rename, so the new name
-    survives a power cut. A short write (disk full: ENOSPC, a file size
+  - writeFileAtomically(file, bytes): the bytes go to a new temporary
+    "<file>.tmp.XXXXXX" (mkstemp: created with O_EXCL, so a link planted in
+    a case cannot redirect the write outside it, and two writers of one
+    file never share a temporary), are fsync'ed, and the temporary is
+    renamed over <file>; the directory is fsync'ed after the rename (best
+    effort), so the new name survives a power cut. The file gets 0644 less
+    the umask, or the permissions given. A short write (disk full: ENOSPC, a file size
     limit: EFBIG, a read-only directory: EROFS/EACCES) is a FatalError naming
     the file and the system's reason, and removes the temporary: the old
     <file>, if any, stays as it was.

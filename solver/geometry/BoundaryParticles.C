@@ -158,8 +158,8 @@ void settleBuried(std::vector<PatchCandidates>& patches, const SolidRegions& sol
         for (const auto& w : pc.wp)
         {
             if (!buried(w)) { kept.push_back(w); continue; }
-            const auto hit = index.closest(w.position);
-            if (!hit.found() || hit.distance > nLayers * dx * (1 + 1e-9) || hit.distance <= 1e-12 * dx)
+            const auto hit = index.closestWithin(w.position, nLayers * dx * (1 + 1e-9));
+            if (!hit.found() || hit.distance <= 1e-12 * dx)
             {
                 ++res.nBuriedDropped;
                 continue;
@@ -252,6 +252,10 @@ BoundaryResult makeBoundary(const Dictionary& dict, const std::filesystem::path&
         candidates.push_back(std::move(pc));
     }
     settleBuried(candidates, res.solid, dx, res);
+    for (std::size_t ip = 0; ip < candidates.size(); ++ip)
+        if (candidates[ip].wp.empty())
+            patchesDict.subDict(names[ip]).fatal("curves", "no particle is left on the solid side of the curves: "
+                                                         "every face looks into another patch's solid");
 
     std::vector<ParticleSet> perPatch;
     for (std::size_t ip = 0; ip < candidates.size(); ++ip)
@@ -269,14 +273,17 @@ BoundaryResult makeBoundary(const Dictionary& dict, const std::filesystem::path&
 
 void SolidRegions::add(std::vector<Polyline> loops, bool solidInside)
 {
-    regions_.emplace_back(PolygonRegion(std::move(loops)), solidInside);
+    (solidInside ? obstacles_ : tanks_).emplace_back(std::move(loops));
 }
 
 bool SolidRegions::contains(const Vector2& p) const
 {
-    for (const auto& [region, solidInside] : regions_)
-        if (region.contains(p) == solidInside) return true;
-    return false;
+    for (const auto& o : obstacles_)
+        if (o.contains(p)) return true;
+    if (tanks_.empty()) return false;
+    for (const auto& t : tanks_)
+        if (t.contains(p)) return false;
+    return true;   // outside every tank
 }
 
 

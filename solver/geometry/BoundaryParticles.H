@@ -60,18 +60,19 @@ struct BoundaryPatchSummary
     std::size_t nParticles = 0;
 };
 
-//- The solid of the closed patches: outside a tank (fluidSide inside),
-//  inside an obstacle (fluidSide outside)
+//- The solid of the closed patches: outside every tank (fluidSide inside;
+//  with several tanks, or a tank inside a tank, the fluid is inside any of
+//  them) and inside any obstacle (fluidSide outside)
 class SolidRegions
 {
 public:
     void add(std::vector<Polyline> loops, bool solidInside);
-    bool empty() const { return regions_.empty(); }
-    //- p lies in some patch's solid
+    bool empty() const { return tanks_.empty() && obstacles_.empty(); }
+    //- p lies in the solid
     bool contains(const Vector2& p) const;
 
 private:
-    std::vector<std::pair<PolygonRegion, bool>> regions_;
+    std::vector<PolygonRegion> tanks_, obstacles_;
 };
 
 struct BoundaryResult

@@ -6,6 +6,7 @@
 #include <hdf5.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstring>
 #include <sstream>
@@ -13,6 +14,8 @@
 #include <system_error>
 #include <type_traits>
 #include <vector>
+
+#include <unistd.h>
 
 namespace sph
 {
@@ -209,7 +212,11 @@ std::vector<unsigned char> fileImage(const std::filesystem::path& file, const Pa
     const std::size_t increment = std::max<std::size_t>(std::size_t(1) << 20, 64 * n);
     if (!fapl.valid() || H5Pset_fapl_core(fapl, increment, 0) < 0)
         fail(file, "cannot set up HDF5's in-memory file driver");
-    H5Id f(H5Fcreate(file.filename().c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl), H5Fclose);
+    // a name no file has: HDF5 looks for an existing file of the name first
+    static std::atomic<unsigned> serial{0};
+    const std::string memName = "/nonexistent/twoPhaseSph-in-memory-" + std::to_string(::getpid()) + "-"
+                              + std::to_string(serial++) + ".h5";
+    H5Id f(H5Fcreate(memName.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl), H5Fclose);
     if (!f.valid()) fail(file, "cannot create an HDF5 file in memory");
 
     writeStringAttr(file, f, "format", stateFileFormat);

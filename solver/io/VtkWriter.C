@@ -69,10 +69,17 @@ void writeXml(const fs::path& file, Data& data, std::optional<double> time)
     writer->SetCompressionLevel(1);
     // VTK's own report of a failed write is a 30-line pipeline dump on stderr;
     // the FatalError below says it in one line
-    const int warnings = vtkObject::GetGlobalWarningDisplay();
-    vtkObject::GlobalWarningDisplayOff();
-    const int written = writer->Write();
-    vtkObject::SetGlobalWarningDisplay(warnings);
+    struct QuietVtk
+    {
+        int warnings = vtkObject::GetGlobalWarningDisplay();
+        QuietVtk() { vtkObject::GlobalWarningDisplayOff(); }
+        ~QuietVtk() { vtkObject::SetGlobalWarningDisplay(warnings); }
+    };
+    int written = 0;
+    {
+        QuietVtk quiet;
+        written = writer->Write();
+    }
     if (written != 1 || writer->GetErrorCode() != 0)
     {
         const unsigned long code = writer->GetErrorCode();

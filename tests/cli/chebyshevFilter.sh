@@ -81,7 +81,11 @@ check "nothing on stdout on an error" test -z "$out"
 printf '# Time p\n0 1\n0.001 nan\n0.002 3\n' > "$tmp/nan"
 run "$app" -order 5 -cutoff 10 "$tmp/nan"
 check "NaN exits 1" test "$status" -eq 1
-check "NaN names the line and -skipNaN" contains "$err" "$tmp/nan:3: column 'p' is NaN (use -skipNaN"
+check "NaN names the line, -fillNaN and -skipNaN" contains "$err" \
+    "$tmp/nan:3: column 'p' is NaN (a dry probe: use -fillNaN VALUE to read it as VALUE, e.g. 0 Pa gauge, or -skipNaN"
+run "$app" -order 5 -cutoff 10 -fillNaN 0 -skipNaN "$tmp/nan"
+check "-fillNaN with -skipNaN is a usage error" test "$status" -eq 2
+check "-fillNaN with -skipNaN says not both" contains "$err" "not both"
 
 "$python" -c "
 for i in range(100): print('%.10g %.10g' % (i * 1e-3, i))" > "$tmp/short"

@@ -219,4 +219,41 @@ expect 0 "WARNING: .*0/particles.h5: 100 fluid particles lie inside a wall's sol
 expect 0 "Removed [0-9]+ fluid particles closer than dx/2 to a wall particle or inside a wall's solid" \
     "$bin/makeBoundaryParticles" -case "$b" -removeOverlap
 
+# two closed tanks side by side, each with its own water: the solid is outside every tank, so
+# neither tank's walls are buried by the other and no water lies "inside a wall's solid"
+t2=$tmp/twoTanks
+mkdir -p "$t2/system" "$t2/constant/geometry"
+cp "$c/system/sphSchemes" "$t2/system/"
+cp "$c/constant/phaseProperties" "$c/constant/g" "$t2/constant/"
+cat >"$t2/constant/geometry/two.geo" <<'GEO'
+For k In {0:1}
+  x0 = 2 * k;
+  p = newp; Point(p) = {x0, 0, 0}; Point(p + 1) = {x0 + 1, 0, 0}; Point(p + 2) = {x0 + 1, 1, 0}; Point(p + 3) = {x0, 1, 0};
+  l = newl; Line(l) = {p, p + 1}; Line(l + 1) = {p + 1, p + 2}; Line(l + 2) = {p + 2, p + 3}; Line(l + 3) = {p + 3, p};
+  tank[k] = l;
+  q = newp; Point(q) = {x0 + 1, 0.6, 0}; Point(q + 1) = {x0, 0.6, 0};
+  m = newl; Line(m) = {p, p + 1}; Line(m + 1) = {p + 1, q}; Line(m + 2) = {q, q + 1}; Line(m + 3) = {q + 1, p};
+  cl = newll; Curve Loop(cl) = {m, m + 1, m + 2, m + 3}; s = news; Plane Surface(s) = {cl}; water[k] = s;
+EndFor
+Physical Surface("water") = {water[0], water[1]};
+Physical Curve("left") = {tank[0], tank[0] + 1, tank[0] + 2, tank[0] + 3};
+Physical Curve("right") = {tank[1], tank[1] + 1, tank[1] + 2, tank[1] + 3};
+GEO
+cat >"$t2/system/boundaryDict" <<'DICT'
+geometry "constant/geometry/two.geo";
+patches
+{
+    left  { curves (left); type wall; fluidSide inside; }
+    right { curves (right); type wall; fluidSide inside; }
+}
+DICT
+printf 'geometry "constant/geometry/two.geo";
+regions { water { surface water; phase water; } }
+' >"$t2/system/seedDict"
+expect 0 "End" "$bin/seedParticles" -case "$t2"
+expect 0 "Keeping 3000 fluid" "$bin/makeBoundaryParticles" -case "$t2"
+grep -q "Buried\|inside a wall's solid" "$tmp/out" "$tmp/err" && { cat "$tmp/out" >&2; fail "two tanks bury each other's walls"; }
+grep -qE "left +wall +inside +water +3 +636 " "$tmp/out" && grep -qE "right +wall +inside +water +3 +636 " "$tmp/out" \
+    || { cat "$tmp/out" >&2; fail "the two tanks do not have a whole tank's walls each"; }
+
 echo "makeBoundaryParticles CLI test passed"

@@ -150,7 +150,7 @@ limited() {   # limited <KiB> command...: run with writes beyond KiB failing
 cp -r "$c" "$tmp/full"
 echo 'endTime 0.075; writeInterval 0.025; startFrom latestTime;' >"$tmp/full/system/controlDict.variant"
 sum0=$(md5sum <"$tmp/full/0.05/particles.h5")
-expect 1 "FATAL ERROR: .*0.075/particles.h5: writing '.*0.075/particles.h5.tmp' failed: File too large" \
+expect 1 "FATAL ERROR: .*0.075/particles.h5: writing '.*0.075/particles.h5.tmp[^']*' failed: File too large" \
     limited 40 "$bin/twoPhaseSph" -case "$tmp/full"
 [ ! -e "$tmp/full/0.075" ] || fail "a failed state write left its time directory or its temporary"
 [ "$(md5sum <"$tmp/full/0.05/particles.h5")" = "$sum0" ] || fail "a failed write changed the earlier state"
@@ -158,7 +158,7 @@ expect 1 "FATAL ERROR: .*0/particles.h5: writing .*failed: File too large" limit
 expect 1 "FATAL ERROR: .*VTK/fluid_[0-9.]+\.vtu: cannot write VTK file \(OutOfDiskSpaceError: disk full\?\)" \
     limited 2 "$bin/sphToVTK" -case "$tmp/full" -latestTime
 [ "$(grep -c . "$tmp/err")" -le 3 ] || { cat "$tmp/err" >&2; fail "a failed VTK write printed VTK's pipeline dump"; }
-# a link planted where the temporary goes is replaced, never written through
+# a link planted where a temporary might go is never written through (the temporary is a new file)
 echo keep >"$tmp/victim"
 mkdir -p "$tmp/full/0.075"
 ln -s "$tmp/victim" "$tmp/full/0.075/particles.h5.tmp"

@@ -359,6 +359,7 @@ TEST(Forces, SumsPatchLoadsAboutCofR)
     EXPECT_NE(errorOf("f { type forces; patches (left); body wedge; }", d, tmp.path).find("not both"),
               std::string::npos);
     EXPECT_NE(errorOf("f { type forces; }", d, tmp.path).find("'patches (NAME ...);'"), std::string::npos);
+    EXPECT_NE(errorOf("f { type forces; patches (left left); }", d, tmp.path).find("listed twice"), std::string::npos);
     EXPECT_NE(errorOf("f { type forces; patches (left); CofR (1 2 3 4); }", d, tmp.path).find("CofR"),
               std::string::npos);
     auto l = build("f { type forces; patches (left right); CofR (1 2 0); } g { type forces; patches (right); }", d,

@@ -445,6 +445,16 @@ TEST(WaveGauges, WaterOnTheLidIsNotTheSurface)
     const auto& v = gaugesOf(l).lastValues();
     EXPECT_NEAR(v[0], 0.3, 0.25 * dx) << "the line to the lid reads the surface below the film";
     EXPECT_NEAR(v[1], 0.6, 0.25 * dx) << "a line 0.2 m above the film sees it as the surface";
+
+    // water up to the top of the line with an air pocket below (a crest over entrained air):
+    // the top stretch is thicker than the kernel support, so it is the surface, y1
+    SolverData e = emptyData();
+    for (int j = 0; j < 60; ++j)
+        for (int i = 0; i < 50; ++i)
+            if (j < 30 || j >= 40) e.p.push((i + 0.5) * dx, (j + 0.5) * dx, rho0 * dx * dx, rho0, ParticleKind::fluid, 0);
+    auto m = build("g { type waveGauges; gaugeLocations ((0.25 0 0.55)); }", e, tmp.path);
+    m.execute(e, true);
+    EXPECT_EQ(gaugesOf(m).lastValues()[0], 0.55) << "water over an air pocket, to the line's top";
 }
 
 // A dry line over a floor reads the floor, not below it: water 0 <= x <= 0.3 on a floor of

@@ -26,7 +26,7 @@ void ExtrapolationBoundary_Adami2012::updateWalls(SolverData& d)
     const auto& idx = d.indexOfId;
     const auto& phases = d.phases.phases();
     const std::size_t nw = wallIds_.size();
-    const double support = 2.0 * d.schemes.h;
+    const double support = d.schemes.support();
     const double support2 = support * support;
     withKernel(d.schemes.kernel, d.schemes.h, [&](const auto& K) {
         #pragma omp parallel for schedule(static)

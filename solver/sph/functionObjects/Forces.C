@@ -40,10 +40,13 @@ Forces::Forces(const std::string& name, const Dictionary& dict, const SolverData
     {
         patches_ = dict.get<std::vector<std::string>>("patches");
         if (patches_.empty()) dict.fatal("patches", "an empty list: name at least one wall patch");
-        for (const auto& pn : patches_)
+        for (std::size_t k = 0; k < patches_.size(); ++k)
         {
-            const std::string problem = d.patchLoadProblem(pn);
+            const std::string problem = d.patchLoadProblem(patches_[k]);
             if (!problem.empty()) dict.fatal("patches", problem);
+            if (std::find(patches_.begin(), patches_.begin() + static_cast<std::ptrdiff_t>(k), patches_[k])
+                != patches_.begin() + static_cast<std::ptrdiff_t>(k))
+                dict.fatal("patches", "patch '" + patches_[k] + "' is listed twice (its load would count twice)");
         }
         if (dict.found("CofR"))
         {

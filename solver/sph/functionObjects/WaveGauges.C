@@ -197,19 +197,22 @@ double floorUnder(const ParticleSet& p, const ToFrame& toFrame, double x, double
 
 //- The fromTop scan of the line x from y1 down to y0 in steps dy: the first
 //  dry -> wet crossing of colour(x, y) = 0.5 (interpolated), NaN if the line
-//  is dry. A wet stretch that starts within the kernel support of the
-//  line's top (water on the lid, spray hitting it) is not the surface when
-//  the line is dry below it and wet again further down: the scan goes on
-//  below the gap (before 2026-12-24 such a gauge read the lid). Without
-//  water further down, the top stretch is the surface (submerged to the
-//  top: y1).
+//  is dry. A thin wet stretch at the top of the line (it starts within the
+//  kernel support of y1 and is dry again within the support below its
+//  start: a film on a lid, spray hitting it) is not the surface when the
+//  line is wet again further down: the scan goes on below it (before
+//  2026-12-24 such a gauge read the lid). A thicker stretch at the top is
+//  the surface (submerged to the top: y1), whatever lies below it (an air
+//  pocket under a crest); so is a thin one with nothing wet below.
 template<class Colour>
 double scanFromTop(const Colour& colour, double x, double y0, double y1, double dy, double support)
 {
+    const double nan = std::numeric_limits<double>::quiet_NaN();
     const auto n = static_cast<long>(std::ceil((y1 - y0) / dy - 1e-9));
     double yPrev = y1, cPrev = colour(x, y1);
-    bool wet = cPrev >= 0.5;                 // inside a wet stretch
-    double topOfStretch = wet ? y1 : std::numeric_limits<double>::quiet_NaN();
+    bool wet = cPrev >= 0.5;                 // inside the top stretch
+    double topOfStretch = wet ? y1 : nan;    // where the top stretch starts
+    bool skipped = false;                    // the top stretch was thin and is behind us
     for (long k = 1; k <= n; ++k)
     {
         const double y = std::max(y0, y1 - static_cast<double>(k) * dy);
@@ -217,16 +220,24 @@ double scanFromTop(const Colour& colour, double x, double y0, double y1, double 
         if (!wet && c >= 0.5)
         {
             const double e = y + (0.5 - c) / (cPrev - c) * (yPrev - y);
-            if (e < y1 - support || !std::isnan(topOfStretch)) return e;
-            wet = true;                      // at the top: look for a gap below
+            if (skipped || e < y1 - support) return e;   // the surface
+            wet = true;                      // a stretch at the top: thin (a film) or the surface?
             topOfStretch = e;
         }
-        else if (wet && c < 0.5)
-            wet = false;                     // the gap under the lid's water
+        else if (wet)
+        {
+            if (c < 0.5)
+            {
+                wet = false;                 // the gap below the top stretch: it was thin
+                skipped = true;
+            }
+            else if (topOfStretch - y > support)
+                return topOfStretch;         // thicker than a film: the surface
+        }
         yPrev = y;
         cPrev = c;
     }
-    return topOfStretch;                     // nothing below the top stretch (or NaN: dry)
+    return topOfStretch;                     // nothing wet below the top stretch (or NaN: dry)
 }
 
 } // namespace
