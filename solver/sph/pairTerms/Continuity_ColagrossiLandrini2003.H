@@ -21,7 +21,11 @@
   the wall compresses an approaching particle as a fluid particle moving
   the other way would (Adami et al. 2012 use the same mirror for their
   wall; English et al. 2022's mDBC its normal part). Off (default): the
-  wall's own velocity, the paper's eq. (3).
+  wall's own velocity, the paper's eq. (3). Measured 2026-12-24: it raises
+  the dam break's wall pressure to the measured one, but next to a moving
+  wall (forced surge) the water piles up at the wall (gauge RMS 27-49 mm
+  against 8.4 mm without it; the normal part alone as bad): for fixed
+  walls until understood (README, issue 13).
 
   Reference: A. Colagrossi, M. Landrini (2003), Numerical simulation of
   interfacial flows by smoothed particle hydrodynamics, J. Comput. Phys. 191,
