@@ -180,10 +180,13 @@ expect 0 "floor +wall +left +water +3 +150" "$bin/makeBoundaryParticles" -case "
 # a closed box standing on the floor (tests/data/geometry/tankWithBox.geo): the buried faces
 # (its bottom on the floor, the floor under it) are settled, and water drawn over the box
 # (surface waterOver) is a warning naming the count and the way out, removed with -removeOverlap
+newCase() {   # newCase DIR: a case with the tank case's sphSchemes, phaseProperties and g
+    mkdir -p "$1/system" "$1/constant/geometry"
+    cp "$c/system/sphSchemes" "$1/system/"
+    cp "$c/constant/phaseProperties" "$c/constant/g" "$1/constant/"
+}
 b=$tmp/box
-mkdir -p "$b/system" "$b/constant/geometry"
-cp "$c/system/sphSchemes" "$b/system/"
-cp "$c/constant/phaseProperties" "$c/constant/g" "$b/constant/"
+newCase "$b"
 cp "$src/tests/data/geometry/tankWithBox.geo" "$b/constant/geometry/"
 cat >"$b/system/boundaryDict" <<'DICT'
 geometry "constant/geometry/tankWithBox.geo";
@@ -222,9 +225,7 @@ expect 0 "Removed [0-9]+ fluid particles closer than dx/2 to a wall particle or 
 # two closed tanks side by side, each with its own water: the solid is outside every tank, so
 # neither tank's walls are buried by the other and no water lies "inside a wall's solid"
 t2=$tmp/twoTanks
-mkdir -p "$t2/system" "$t2/constant/geometry"
-cp "$c/system/sphSchemes" "$t2/system/"
-cp "$c/constant/phaseProperties" "$c/constant/g" "$t2/constant/"
+newCase "$t2"
 cat >"$t2/constant/geometry/two.geo" <<'GEO'
 For k In {0:1}
   x0 = 2 * k;

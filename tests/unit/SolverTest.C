@@ -42,18 +42,25 @@ double maxFluidSpeed(const SphSolver& s)
     return m;
 }
 
+//- The still column of makeTankSolver (H 0.3, W 0.4) after run(s, 1.0):
+//  the bottom wall within 2 % of rho g H (the acceptance tolerance of the
+//  hydrostatic test; after 1 s the initial acoustic transient, c0 = 25 m/s,
+//  ~40 wall reflections, has decayed) and spurious speeds below 2 % of
+//  sqrt(g H)
+void expectStillHydrostatic(const SphSolver& s)
+{
+    const double H = 0.3, ref = 1000 * 9.81 * H;
+    EXPECT_NEAR(bottomWallPressure(s, 0.4) / ref, 1.0, 0.02);
+    EXPECT_LT(maxFluidSpeed(s), 0.02 * std::sqrt(9.81 * H));
+}
+
 } // namespace
 
 TEST(Solver, StillWaterStaysHydrostaticPressureInterpolation)
 {
     SphSolver s = sphtest::makeTankSolver(0.02, "pressureInterpolation");
     run(s, 1.0);
-    const double H = 0.3, ref = 1000 * 9.81 * H;
-    // 2 %: the acceptance tolerance of the hydrostatic test; after 1 s the
-    // initial acoustic transient (c0 = 25 m/s, ~40 wall reflections) has decayed
-    EXPECT_NEAR(bottomWallPressure(s, 0.4) / ref, 1.0, 0.02);
-    // spurious speeds below 2 % of sqrt(g H)
-    EXPECT_LT(maxFluidSpeed(s), 0.02 * std::sqrt(9.81 * H));
+    expectStillHydrostatic(s);
 }
 
 TEST(Solver, StillWaterStaysHydrostaticWithDensityDiffusion)
@@ -63,9 +70,7 @@ TEST(Solver, StillWaterStaysHydrostaticWithDensityDiffusion)
     SphSolver s = sphtest::makeTankSolver(0.02, "pressureInterpolation", 0.3, 0.4,
                                           "densityDiffusion { type MolteniColagrossi2009; }");
     run(s, 1.0);
-    const double H = 0.3, ref = 1000 * 9.81 * H;
-    EXPECT_NEAR(bottomWallPressure(s, 0.4) / ref, 1.0, 0.02);
-    EXPECT_LT(maxFluidSpeed(s), 0.02 * std::sqrt(9.81 * H));
+    expectStillHydrostatic(s);
 }
 
 TEST(Solver, DensityDiffusionWithoutHydrostaticCorrectionDrifts)
@@ -89,9 +94,8 @@ TEST(Solver, StillWaterStaysHydrostaticAdami)
 {
     SphSolver s = sphtest::makeTankSolver(0.02, "Adami2012");
     run(s, 1.0);
-    const double H = 0.3, ref = 1000 * 9.81 * H;
-    EXPECT_NEAR(bottomWallPressure(s, 0.4) / ref, 1.0, 0.02);
-    EXPECT_LT(maxFluidSpeed(s), 0.02 * std::sqrt(9.81 * H));
+    expectStillHydrostatic(s);
+    const double ref = 1000 * 9.81 * 0.3;
     const auto& P = s.particles();
     for (std::size_t i = 0; i < P.size(); ++i)
         if (P.kind[i] == 0) { ASSERT_GT(P.y[i], 0.0); ASSERT_GT(P.x[i], 0.0); ASSERT_LT(P.x[i], 0.4); }
