@@ -258,6 +258,25 @@ status=0; "$srcDir/Allrun" -label > /dev/null 2>&1 || status=$?
 check "Allrun -label without a value exits 2" test "$status" -eq 2
 check ".ci/run calls exactly ./Allrun -test" grep -qx './Allrun -test' "$srcDir/.ci/run"
 
+# every tutorial's Allrun: -help, -dx, and an unknown option or a bad -dx refused before
+# anything is written (run in the source tree: nothing may change there)
+touch "$tmp/beforeTutorials"; sleep 0.01
+for allrun in "$srcDir"/tutorials/*/*/Allrun; do
+    t=${allrun#"$srcDir/tutorials/"}; t=${t%/Allrun}
+    out=$("$allrun" -help 2>&1) || out="exit $?"
+    check "$t/Allrun -help prints its options, -dx among them" contains "$out" "-dx X"
+    status=0; out=$("$allrun" -test -bogus 2>&1) || status=$?
+    check "$t/Allrun -bogus exits 2" test "$status" -eq 2
+    check "... naming the option and listing the tutorial's" contains "$out" "unknown option '-bogus'; this tutorial's options: -test -paper"
+    status=0; out=$("$allrun" -dx 0,01 2>&1) || status=$?
+    check "$t/Allrun -dx 0,01 exits 2 (not a number)" test "$status" -eq 2
+    check "... saying so" contains "$out" "-dx '0,01' is not a positive number"
+    status=0; "$allrun" -test -dx > /dev/null 2>&1 || status=$?
+    check "$t/Allrun -dx without a value exits 2" test "$status" -eq 2
+done
+check "... and none of them wrote into the source tree" \
+    bash -c "[ -z \"\$(find '$srcDir/tutorials' -newer '$tmp/beforeTutorials' -print -quit)\" ]"
+
 #------------------------------------------------------------------------------
 # a tutorial copied out of the tree, as an OpenFOAM user does (cp -r, links and all): without
 # etc/bashrc a clear error; with it, Allrun -test runs there and Allclean leaves the inputs
@@ -281,9 +300,10 @@ out=$(bash -c ". '$srcDir/etc/bashrc'; echo \"\$SPH_PROJECT_DIR|\$(command -v se
 check "etc/bashrc sets SPH_PROJECT_DIR to the tree" test "${out%%|*}" = "$srcDir"
 if [ -x "$binDir/twoPhaseSph" ]; then
     status=0
-    out=$(SPH_BIN="$binDir" bash -c ". '$srcDir/etc/bashrc' && '$tmp/run/tank/Allrun' -test" 2>&1) || status=$?
-    check "a copied tutorial with etc/bashrc: Allrun -test runs there (exit 0)" test "$status" -eq 0
+    out=$(SPH_BIN="$binDir" bash -c ". '$srcDir/etc/bashrc' && '$tmp/run/tank/Allrun' -test -dx 0.05" 2>&1) || status=$?
+    check "a copied tutorial with etc/bashrc: Allrun -test -dx 0.05 runs there (exit 0)" test "$status" -eq 0
     [ "$status" -eq 0 ] || tail -20 <<< "$out"
+    check "... at the spacing of -dx (seedParticles' log)" grep -q "with dx = 0.05 m" "$tmp/run/tank/log.seedParticles"
     check "... its plot script found tutorials/resources/python" test -s "$tmp/run/tank/log.plot"
     SPH_BIN="$binDir" bash -c ". '$srcDir/etc/bashrc' && '$tmp/run/tank/Allclean'" > /dev/null 2>&1
     check "... and its Allclean leaves exactly the copied files" \
