@@ -172,10 +172,24 @@ void DictionaryParser::directive(Lexer& lx, Dictionary& d, const Lexer::Tok& t)
         else if (k.kind == Lexer::Kind::word || k.kind == Lexer::Kind::string) keys.push_back(k.text);
         else lx.error(t.line, "#remove: expected a keyword or a list of keywords");
         if (structural_) return;
-        auto& es = d.entries_;
-        es.erase(std::remove_if(es.begin(), es.end(), [&](const auto& e) {
-                     return std::find(keys.begin(), keys.end(), e->key) != keys.end(); }), es.end());
-        reindex(d);
+        // a scoped key, "water/B", removes B from the sub-dictionary water (a variant
+        // replacing one entry of a sub-dictionary, whose other entries it merges)
+        for (const std::string& key : keys)
+        {
+            const std::vector<std::string> parts = splitScoped(key);
+            if (parts.empty()) lx.error(t.line, "#remove: empty keyword '" + key + "'");
+            Dictionary* owner = &d;
+            for (std::size_t k = 0; owner && k + 1 < parts.size(); ++k)
+            {
+                const auto it = owner->index_.find(parts[k]);
+                owner = it == owner->index_.end() ? nullptr : owner->entries_[it->second]->dict.get();
+            }
+            if (!owner) continue;   // nothing of that name: nothing to remove (as OpenFOAM)
+            auto& es = owner->entries_;
+            es.erase(std::remove_if(es.begin(), es.end(), [&](const auto& e) { return e->key == parts.back(); }),
+                     es.end());
+            reindex(*owner);
+        }
     }
     else
     {

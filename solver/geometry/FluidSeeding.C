@@ -1,11 +1,16 @@
 #include "FluidSeeding.H"
 
+#include <algorithm>
+#include <limits>
+
 #include "Error.H"
 #include "CaseGeometry.H"
 #include "LatticeSeeder.H"
 #include "PolygonRegion.H"
 
+#include <algorithm>
 #include <cstdio>
+#include <limits>
 #include <optional>
 #include <ostream>
 
@@ -192,11 +197,24 @@ FluidSeedResult seedFluid(const Dictionary& seedDict, const std::filesystem::pat
     // 2. regions must not overlap
     checkNoOverlap(regions, regionsDict);
 
-    // 3. particles with their hydrostatic state: the weight of the column above
+    // 3. the liquid's depth, for a sound speed from it
     FluidSeedResult res;
-    const WeightAbove weightAbove(regions, phases, -gravity[1]);
+    double bottom = std::numeric_limits<double>::infinity(), top = -bottom;
+    for (const auto& r : regions)
+    {
+        if (r.phase != phases.liquid()) continue;
+        bottom = std::min(bottom, r.polygon->bounds().min[1]);
+        top = std::max(top, r.dict->found("freeSurface") ? r.dict->get<double>("freeSurface")
+                                                         : r.polygon->bounds().max[1]);
+    }
+    res.liquidDepth = top > bottom ? top - bottom : 0.0;
+    res.phases = phases;
+    res.phases.resolveSoundSpeeds(res.liquidDepth, gravity, "the seeded regions (" + seedDict.file() + ")");
+
+    // 4. particles with their hydrostatic state: the weight of the column above
+    const WeightAbove weightAbove(regions, res.phases, -gravity[1]);
     for (std::size_t ri = 0; ri < regions.size(); ++ri)
-        res.regions.push_back(seedRegion(regions, ri, phases, weightAbove, hydrostatic, dx, res.fluid));
+        res.regions.push_back(seedRegion(regions, ri, res.phases, weightAbove, hydrostatic, dx, res.fluid));
     return res;
 }
 

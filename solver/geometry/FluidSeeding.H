@@ -70,6 +70,14 @@ struct FluidSeedResult
 {
     ParticleSet fluid;                        //!< kind fluid, ids 0..N-1
     std::vector<SeedRegionSummary> regions;
+    //- The liquid's depth [m]: the vertical extent of the regions of the
+    //  densest phase, from the lowest bottom to the highest top (freeSurface
+    //  where given); 0 without such a region. Recorded in the state file
+    //  (StateInfo::liquidDepth) for soundSpeed { type fromDepth; }.
+    double liquidDepth = 0.0;
+    //- The phases as seeded: the given ones with a fromDepth sound speed
+    //  resolved for liquidDepth (the hydrostatic densities use it)
+    PhaseProperties phases;
 
     //- Table of the regions (particles, mass, area check)
     void print(std::ostream& os, double dx) const;

@@ -149,6 +149,10 @@ struct StateInfo
     double wallWork = 0.0;                  //!< work [J/m]
     double wallImpulse[2] = {0.0, 0.0};     //!< impulse (momentum) [N s/m]
     std::vector<BodyRestart> bodies;        //!< rigid bodies of constant/motionProperties
+    //- The liquid's depth as seeded [m] (0: unknown): seedParticles records it for
+    //  soundSpeed { type fromDepth; } (PhaseProperties.H), so that every later
+    //  run of the case, restarts included, uses the same c0
+    double liquidDepth = 0.0;
 };
 
 } // namespace sph

@@ -231,6 +231,7 @@ std::vector<unsigned char> fileImage(const std::filesystem::path& file, const Pa
     writeScalarAttr(file, f, "wallWork", info.wallWork);
     writeScalarAttr(file, f, "wallImpulseX", info.wallImpulse[0]);
     writeScalarAttr(file, f, "wallImpulseY", info.wallImpulse[1]);
+    writeScalarAttr(file, f, "liquidDepth", info.liquidDepth);
     if (!info.bodies.empty())
     {
         // bodyNames + bodyStates: 9 numbers per body (x y theta u v omega ax ay alpha)
@@ -419,6 +420,7 @@ void readState(const std::filesystem::path& file, ParticleSet& p, StateInfo& inf
     in.wallWork = optional("wallWork");
     in.wallImpulse[0] = optional("wallImpulseX");
     in.wallImpulse[1] = optional("wallImpulseY");
+    in.liquidDepth = optional("liquidDepth");
     if (H5Aexists(f, "bodyNames") > 0)
     {
         const auto names = readStringsAttr(file, f, "bodyNames");
@@ -471,6 +473,9 @@ void validateState(const std::filesystem::path& file, const ParticleSet& p, cons
             fail(file, std::string("attribute '") + a + "' is " + number(v)
                        + " (a length: finite and positive; 0 for a state that does not record it)");
     }
+    if (!std::isfinite(info.liquidDepth) || info.liquidDepth < 0.0)
+        fail(file, "attribute 'liquidDepth' is " + number(info.liquidDepth)
+                   + " (the seeded liquid's depth: finite and positive; 0 for a state that does not record it)");
     const std::size_t nPhases = info.phaseNames.size();
     std::vector<std::int64_t> ids(p.id.begin(), p.id.end());
     std::sort(ids.begin(), ids.end());

@@ -184,6 +184,7 @@ void logSetup(const SphSolver& solver)
         Info << " " << ph.name << " (rho0 " << ph.rho0 << ", gamma " << ph.gamma << ", B " << ph.B
              << ", c0 " << ph.c0 << ")";
     Info << ", background pressure " << d.phases.backgroundPressure() << "\n"
+         << d.phases.describeSoundSpeeds()
          << "Motion:    " << (solver.motion().active() ? "prescribed (constant/motionProperties)" : "none") << "\n";
     for (std::size_t j = 0; j < solver.bodies().size(); ++j)
     {

@@ -273,6 +273,9 @@ for allrun in "$srcDir"/tutorials/*/*/Allrun; do
     check "... saying so" contains "$out" "-dx '0,01' is not a positive number"
     status=0; "$allrun" -test -dx > /dev/null 2>&1 || status=$?
     check "$t/Allrun -dx without a value exits 2" test "$status" -eq 2
+    status=0; out=$("$allrun" -test -soundSpeed fast 2>&1) || status=$?
+    check "$t/Allrun -soundSpeed fast exits 2" test "$status" -eq 2
+    check "... naming the choices" contains "$out" "-soundSpeed 'fast': expected fromDepth"
 done
 check "... and none of them wrote into the source tree" \
     bash -c "[ -z \"\$(find '$srcDir/tutorials' -newer '$tmp/beforeTutorials' -print -quit)\" ]"
@@ -300,10 +303,12 @@ out=$(bash -c ". '$srcDir/etc/bashrc'; echo \"\$SPH_PROJECT_DIR|\$(command -v se
 check "etc/bashrc sets SPH_PROJECT_DIR to the tree" test "${out%%|*}" = "$srcDir"
 if [ -x "$binDir/twoPhaseSph" ]; then
     status=0
-    out=$(SPH_BIN="$binDir" bash -c ". '$srcDir/etc/bashrc' && '$tmp/run/tank/Allrun' -test -dx 0.05" 2>&1) || status=$?
-    check "a copied tutorial with etc/bashrc: Allrun -test -dx 0.05 runs there (exit 0)" test "$status" -eq 0
+    out=$(SPH_BIN="$binDir" bash -c ". '$srcDir/etc/bashrc' && '$tmp/run/tank/Allrun' -test -dx 0.05 -soundSpeed fromDepth" 2>&1) || status=$?
+    check "a copied tutorial with etc/bashrc: Allrun -test -dx 0.05 -soundSpeed fromDepth runs there (exit 0)" test "$status" -eq 0
     [ "$status" -eq 0 ] || tail -20 <<< "$out"
     check "... at the spacing of -dx (seedParticles' log)" grep -q "with dx = 0.05 m" "$tmp/run/tank/log.seedParticles"
+    check "... with c0 from the seeded depth, in the case and its clone dynamic/" \
+        bash -c "grep -q 'Sound speed of water: fromDepth' '$tmp/run/tank/log.twoPhaseSph' && grep -q 'Sound speed of water: fromDepth' '$tmp/run/tank/dynamic/log.twoPhaseSph'"
     check "... its plot script found tutorials/resources/python" test -s "$tmp/run/tank/log.plot"
     SPH_BIN="$binDir" bash -c ". '$srcDir/etc/bashrc' && '$tmp/run/tank/Allclean'" > /dev/null 2>&1
     check "... and its Allclean leaves exactly the copied files" \

@@ -38,10 +38,13 @@ run() {
 #   switch    the viscosity switch of eq. (9) on (the default; its k is state
 #             carried from step to step) and the dynamic boundary (wall
 #             densities are integrated: state too)
-variants=(tutorial switch)
+#   fromDepth the water's c0 from the seeded depth (soundSpeed { type fromDepth; }):
+#             the depth travels in the state file, so the restart has the same c0
+variants=(tutorial switch fromDepth)
 declare -A schemes=(
     [tutorial]=''
     [switch]='artificialViscosity { switch on; } boundary { type dynamic; }'
+    [fromDepth]=''
 )
 for variant in "${variants[@]}"; do
     base=$tmp/$variant
@@ -51,6 +54,10 @@ for variant in "${variants[@]}"; do
     grep -q '^startFrom  *latestTime;' "$base/system/controlDict" \
         || fail "the tutorial controlDict does not restart from latestTime"
     printf 'particleSpacing 0.05;\n%s\n' "${schemes[$variant]}" >"$base/system/sphSchemes.variant"
+    if [ "$variant" = fromDepth ]; then
+        sed -i 's|^ *c0 .*|    soundSpeed { type fromDepth; coefficient 10; }|' "$base/constant/phaseProperties"
+        grep -q "type fromDepth" "$base/constant/phaseProperties" || fail "fromDepth: the phaseProperties edit did not apply"
+    fi
     run "$base.log.seed" "$bin/seedParticles" -case "$base"
     run "$base.log.walls" "$bin/makeBoundaryParticles" -case "$base"
 done
@@ -80,6 +87,12 @@ for threads in 1 2; do
         grep -q "boundary dynamic.*(switch)" "$A/log.twoPhaseSph" \
             || { grep "Schemes:" "$A/log.twoPhaseSph" >&2; fail "A ($what): the variant's schemes are not in effect"; }
     fi
+    if [ "$variant" = fromDepth ]; then
+        for log in "$A/log.twoPhaseSph" "$B/log.twoPhaseSph.2"; do
+            grep -q "Sound speed of water: fromDepth, c0 = 10 sqrt(g H), H = 0.6 m (the seeded depth): c0 24.26" "$log" \
+                || { grep -i "sound\|Phases" "$log" >&2; fail "$what: $log does not have c0 = 10 sqrt(g 0.6)"; }
+        done
+    fi
 
     for t in 0.05 0.1; do
         [ -f "$A/$t/particles.h5" ] || fail "A ($what): no $t/particles.h5"
@@ -92,7 +105,7 @@ import sys, h5py, numpy as np
 a, b = (h5py.File(f, "r") for f in sys.argv[1:3])
 what = sys.argv[3]
 bad = []
-for k in ("time", "step", "dt", "dx", "h", "nParticles"):
+for k in ("time", "step", "dt", "dx", "h", "nParticles", "liquidDepth"):
     va, vb = a.attrs[k], b.attrs[k]
     if not np.array_equal(np.asarray(va), np.asarray(vb)):
         bad.append("attribute %s: %r vs %r" % (k, va, vb))

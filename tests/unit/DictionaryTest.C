@@ -242,6 +242,24 @@ TEST_F(DictionaryAllSyntax, ToStringReadsBack)
     EXPECT_EQ(r.subDict("derived").subDict("inner").get<double>("up"), 0.01);
 }
 
+// a variant replacing one entry of a sub-dictionary: "#remove water/B" then a
+// water { ... } that is merged with the rest (rho0 stays)
+TEST(Dictionary, ScopedRemove)
+{
+    const Dictionary d = Dictionary::parse(
+        "water { rho0 1000; B 2.8e6; inner { a 1; b 2; } } other 1;\n"
+        "#remove (water/B water/inner/a nothing/here water/none)\n"
+        "water { c0 48; }", "phaseProperties");
+    const Dictionary& w = d.subDict("water");
+    EXPECT_EQ(w.keys(), (std::vector<std::string>{"rho0", "inner", "c0"}));
+    EXPECT_EQ(w.subDict("inner").keys(), (std::vector<std::string>{"b"}));
+    EXPECT_EQ(w.get<double>("rho0"), 1000.0);
+    EXPECT_TRUE(d.found("other"));
+    // without the removal both would be there (merge)
+    const Dictionary m = Dictionary::parse("water { B 1; } water { c0 2; }", "phaseProperties");
+    EXPECT_EQ(m.subDict("water").keys(), (std::vector<std::string>{"B", "c0"}));
+}
+
 TEST(Dictionary, FileNameAsGivenWithoutDotSlash)
 {
     const fs::path rel = fs::relative(dataDir / "allSyntax", fs::current_path());

@@ -53,6 +53,34 @@ const Vector2 g{0.0, -9.81};
 } // namespace
 
 
+// soundSpeed { type fromDepth; }: the depth of the water's region (0.6 m), recorded for the
+// state file, and the hydrostatic densities from the c0 it gives (20 sqrt(g 0.6))
+TEST(SeedFluid, liquidDepthAndSoundSpeedFromIt)
+{
+    const PhaseProperties phases = PhaseProperties::fromDictionary(Dictionary::parse(
+        "phases (water air);\nbackgroundPressure 0;\n"
+        "water { rho0 1000; gamma 7; soundSpeed { type fromDepth; } }\nair { rho0 1; gamma 1.4; c0 300; }\n",
+        "constant/phaseProperties"));
+    const auto res = seedFluid(seedDict("water { surface water; phase water; } air { surface air; phase air; }"),
+                               ".", phases, g, 0.02);
+    EXPECT_NEAR(res.liquidDepth, 0.6, 1e-12);   // the region's outline, not the lattice (0.58 + dx)
+    ASSERT_TRUE(res.phases.resolved());
+    const Phase& w = res.phases[0];
+    EXPECT_NEAR(w.c0, 20.0 * std::sqrt(9.81 * 0.6), 1e-12);
+    std::size_t nWater = 0;
+    for (std::size_t i = 0; i < res.fluid.size(); ++i)
+        if (res.fluid.phase[i] == 0)
+        {
+            ++nWater;
+            EXPECT_NEAR(w.pressure(res.fluid.rho[i]), res.fluid.p[i], 1e-6 * (1.0 + res.fluid.p[i]));
+        }
+    EXPECT_EQ(nWater, 1500u);
+    // without a region of the liquid: no depth, and fromDepth says what to do
+    const std::string msg = fatalMessage([&] { seedFluid(seedDict("air { surface air; phase air; }"), ".", phases, g, 0.02); });
+    EXPECT_NE(msg.find("water/soundSpeed/type"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("records none"), std::string::npos) << msg;
+}
+
 TEST(SeedFluid, hydrostaticWaterColumn)
 {
     const PhaseProperties phases = waterAndAir();

@@ -66,6 +66,7 @@ sph::StateInfo someInfo()
     info.h = 1.3 * 0.005;
     info.phaseNames = {"water", "air"};
     info.groupNames = {"tank", "wedge", "a name with spaces; and a semicolon"};
+    info.liquidDepth = 0.6 + 1e-13;
     return info;
 }
 
@@ -138,6 +139,7 @@ TEST(StateFile, roundTripIsBitwiseForEveryField)
     EXPECT_TRUE(bitwiseEqual(qi.h, info.h));
     EXPECT_EQ(qi.phaseNames, info.phaseNames);
     EXPECT_EQ(qi.groupNames, info.groupNames);
+    EXPECT_TRUE(bitwiseEqual(qi.liquidDepth, info.liquidDepth));   // soundSpeed fromDepth: the same c0 on restart
 }
 
 

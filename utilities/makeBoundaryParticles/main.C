@@ -130,7 +130,8 @@ int main(int argc, char** argv)
 
             // keep the fluid of an existing state file
             const auto stateFile = initialStateFile(caseDir);
-            ParticleSet fluid = keepParticles(stateFile, true, dx).particles;
+            KeptParticles kept = keepParticles(stateFile, true, dx);
+            ParticleSet& fluid = kept.particles;
             // fluid seeded inside an obstacle or outside the tank (a water surface drawn
             // over an obstacle): never kept silently (a warning, as for the overlap below)
             std::vector<std::size_t> inSolid;
@@ -172,6 +173,7 @@ int main(int argc, char** argv)
             }
             StateInfo info = initialStateInfo(caseDir, dx, h, phases.names());
             info.groupNames = boundary.groupNames;
+            info.liquidDepth = kept.info.liquidDepth;   // of seedParticles (soundSpeed fromDepth)
 
             const ParticleSet all = assemble(fluid, boundary.walls);
             std::filesystem::create_directories(stateFile.parent_path());

@@ -166,6 +166,7 @@ int main(int argc, char** argv)
 
         readState(times.front().path / "particles.h5", d.p, d.info);
         validateState(times.front().path / "particles.h5", d.p, d.info);
+        d.phases.resolveSoundSpeeds(d.info.liquidDepth, d.g, (times.front().path / "particles.h5").string());
         if (d.info.dx > 0.0 && !sameParticleSpacing(d.info.dx, d.schemes.dx))
             warning((times.front().path / "particles.h5").string() + ": saved with dx " + formatNumber(d.info.dx)
                     + ", system/sphSchemes has particleSpacing " + formatNumber(d.schemes.dx)

@@ -114,6 +114,7 @@ int main(int argc, char** argv)
             const ParticleSet& walls = kept.particles;
             StateInfo info = initialStateInfo(caseDir, dx, h, phases.names());
             if (walls.size() > 0) info.groupNames = kept.info.groupNames;
+            info.liquidDepth = seeded.liquidDepth;
 
             const ParticleSet all = assemble(seeded.fluid, walls);
             std::filesystem::create_directories(stateFile.parent_path());
@@ -121,6 +122,9 @@ int main(int argc, char** argv)
 
             Info << '\n';
             seeded.print(Info, dx);
+            if (seeded.liquidDepth > 0.0)
+                Info << "Liquid depth (recorded for soundSpeed fromDepth): " << seeded.liquidDepth << " m\n";
+            Info << seeded.phases.describeSoundSpeeds();
             Info << "\nWrote " << all.size() << " particles (" << seeded.fluid.size() << " fluid, " << walls.size()
                  << " wall/body) to " << stateFile.string() << "\n\nEnd\n";
             return 0;

@@ -82,8 +82,10 @@ SphSolver::SphSolver(ParticleSet particles, StateInfo info, SphSchemes schemes,
 SphSolver SphSolver::fromCase(const std::filesystem::path& caseDir, ParticleSet p, StateInfo info)
 {
     const std::vector<std::string> groups = info.groupNames;
-    SphSolver s(std::move(p), std::move(info), SphSchemes::read(caseDir),
-                PhaseProperties::read(caseDir), readGravity(caseDir));
+    PhaseProperties phases = PhaseProperties::read(caseDir);
+    const Vector2 g = readGravity(caseDir);
+    phases.resolveSoundSpeeds(info.liquidDepth, g, "the state file");
+    SphSolver s(std::move(p), std::move(info), SphSchemes::read(caseDir), std::move(phases), g);
     s.setMotion(PrescribedMotion::read(caseDir, groups));
     s.setBodies(RigidBodies::read(caseDir, groups));
     return s;
