@@ -52,6 +52,8 @@ check "... and nothing was run" test ! -e "$tmp/bad/runs"
 run "$report" -quick -study tank -option broken="-soundSpeed nonsense" -output "$tmp/broken" -threads 1
 check "a failing Allrun: exit 1" test "$status" -eq 1
 check "... naming its log" contains "$err" "/runs/tank/broken/dx0.08/log.Allrun"
+check "... the report still written, the failed runs marked" \
+    grep -q '^| broken | 0.08 | | | | failed before the solver ran |' "$tmp/broken/speedVsError.md"
 
 # the quick report on the still tank, with another code's rows
 cat > "$tmp/other.csv" <<'EOF'
@@ -98,6 +100,13 @@ assert all(int(a["particles"]) < int(b["particles"]) for a, b in zip(ours, ours[
 print("points:", [(r["dx"], r["particles"], r["steps"], r["error"]) for r in ours])
 PY
 check "-keep kept the runs" test -d "$tmp/r/runs/tank/tutorial/dx0.04"
+
+# the same report again from its CSV, without runs
+run "$report" -fromCsv "$tmp/r/speedVsError.csv" -output "$tmp/again"
+check "-fromCsv: exit 0" test "$status" -eq 0
+check "... the same table rows" \
+    bash -c "diff <(grep '^| tutorial\|^| otherCode' '$tmp/r/speedVsError.md') <(grep '^| tutorial\|^| otherCode' '$tmp/again/speedVsError.md')"
+check "... and its chart" test -s "$tmp/again/tank.png"
 
 if [ "$nFail" -ne 0 ]; then
     echo "$nFail check(s) failed" >&2
