@@ -273,6 +273,10 @@ for allrun in "$srcDir"/tutorials/*/*/Allrun; do
     check "... saying so" contains "$out" "-dx '0,01' is not a positive number"
     status=0; "$allrun" -test -dx > /dev/null 2>&1 || status=$?
     check "$t/Allrun -dx without a value exits 2" test "$status" -eq 2
+    status=0; out=$("$allrun" -test -set noSuchDict 'a 1;' 2>&1) || status=$?
+    check "$t/Allrun -set noSuchDict exits 2, naming it" bash -c "[ $status -eq 2 ] && grep -q 'no system/noSuchDict or constant/noSuchDict' <<< \"\$1\"" _ "$out"
+    status=0; "$allrun" -test -set sphSchemes > /dev/null 2>&1 || status=$?
+    check "$t/Allrun -set without entries exits 2" test "$status" -eq 2
     status=0; out=$("$allrun" -test -soundSpeed fast 2>&1) || status=$?
     check "$t/Allrun -soundSpeed fast exits 2" test "$status" -eq 2
     check "... naming the choices" contains "$out" "-soundSpeed 'fast': expected fromDepth"
@@ -303,10 +307,12 @@ out=$(bash -c ". '$srcDir/etc/bashrc'; echo \"\$SPH_PROJECT_DIR|\$(command -v se
 check "etc/bashrc sets SPH_PROJECT_DIR to the tree" test "${out%%|*}" = "$srcDir"
 if [ -x "$binDir/twoPhaseSph" ]; then
     status=0
-    out=$(SPH_BIN="$binDir" bash -c ". '$srcDir/etc/bashrc' && '$tmp/run/tank/Allrun' -test -dx 0.05 -soundSpeed fromDepth" 2>&1) || status=$?
-    check "a copied tutorial with etc/bashrc: Allrun -test -dx 0.05 -soundSpeed fromDepth runs there (exit 0)" test "$status" -eq 0
+    out=$(SPH_BIN="$binDir" bash -c ". '$srcDir/etc/bashrc' && '$tmp/run/tank/Allrun' -test -dx 0.05 -soundSpeed fromDepth -set sphSchemes 'artificialViscosity { alpha 0.02; }'" 2>&1) || status=$?
+    check "a copied tutorial with etc/bashrc: Allrun -test -dx 0.05 -soundSpeed fromDepth -set ... runs there (exit 0)" test "$status" -eq 0
     [ "$status" -eq 0 ] || tail -20 <<< "$out"
     check "... at the spacing of -dx (seedParticles' log)" grep -q "with dx = 0.05 m" "$tmp/run/tank/log.seedParticles"
+    check "... with -set's alpha 0.02 in the case and in its clone dynamic/ (whose boundary stays dynamic)" \
+        bash -c "grep -q 'boundary pressureInterpolation, alpha 0.02' '$tmp/run/tank/log.twoPhaseSph' && grep -q 'boundary dynamic, alpha 0.02' '$tmp/run/tank/dynamic/log.twoPhaseSph'"
     check "... with c0 from the seeded depth, in the case and its clone dynamic/" \
         bash -c "grep -q 'Sound speed of water: fromDepth' '$tmp/run/tank/log.twoPhaseSph' && grep -q 'Sound speed of water: fromDepth' '$tmp/run/tank/dynamic/log.twoPhaseSph'"
     check "... its plot script found tutorials/resources/python" test -s "$tmp/run/tank/log.plot"
