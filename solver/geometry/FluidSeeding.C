@@ -1,8 +1,5 @@
 #include "FluidSeeding.H"
 
-#include <algorithm>
-#include <limits>
-
 #include "Error.H"
 #include "CaseGeometry.H"
 #include "LatticeSeeder.H"

@@ -258,8 +258,9 @@ status=0; "$srcDir/Allrun" -label > /dev/null 2>&1 || status=$?
 check "Allrun -label without a value exits 2" test "$status" -eq 2
 check ".ci/run calls exactly ./Allrun -test" grep -qx './Allrun -test' "$srcDir/.ci/run"
 
-# every tutorial's Allrun: -help, -dx, and an unknown option or a bad -dx refused before
-# anything is written (run in the source tree: nothing may change there)
+# every tutorial's Allrun: -help, -dx, and an unknown option or a bad -dx or -soundSpeed refused
+# before anything is written, a valid -set before it included (run in the source tree: nothing
+# may change there)
 touch "$tmp/beforeTutorials"; sleep 0.01
 for allrun in "$srcDir"/tutorials/*/*/Allrun; do
     t=${allrun#"$srcDir/tutorials/"}; t=${t%/Allrun}
@@ -268,7 +269,7 @@ for allrun in "$srcDir"/tutorials/*/*/Allrun; do
     status=0; out=$("$allrun" -test -bogus 2>&1) || status=$?
     check "$t/Allrun -bogus exits 2" test "$status" -eq 2
     check "... naming the option and listing the tutorial's" contains "$out" "unknown option '-bogus'; this tutorial's options: -test -paper"
-    status=0; out=$("$allrun" -dx 0,01 2>&1) || status=$?
+    status=0; out=$("$allrun" -set sphSchemes 'particleSpacing 1;' -dx 0,01 2>&1) || status=$?
     check "$t/Allrun -dx 0,01 exits 2 (not a number)" test "$status" -eq 2
     check "... saying so" contains "$out" "-dx '0,01' is not a positive number"
     status=0; "$allrun" -test -dx > /dev/null 2>&1 || status=$?
@@ -277,7 +278,7 @@ for allrun in "$srcDir"/tutorials/*/*/Allrun; do
     check "$t/Allrun -set noSuchDict exits 2, naming it" bash -c "[ $status -eq 2 ] && grep -q 'no system/noSuchDict or constant/noSuchDict' <<< \"\$1\"" _ "$out"
     status=0; "$allrun" -test -set sphSchemes > /dev/null 2>&1 || status=$?
     check "$t/Allrun -set without entries exits 2" test "$status" -eq 2
-    status=0; out=$("$allrun" -test -soundSpeed fast 2>&1) || status=$?
+    status=0; out=$("$allrun" -test -set sphSchemes 'particleSpacing 1;' -soundSpeed fast 2>&1) || status=$?
     check "$t/Allrun -soundSpeed fast exits 2" test "$status" -eq 2
     check "... naming the choices" contains "$out" "-soundSpeed 'fast': expected fromDepth"
 done

@@ -51,7 +51,6 @@ TEST(Eos, SoundSpeedFromTheScene)
     EXPECT_DOUBLE_EQ(pp[1].B, 1.2 * 61.5 * 61.5 / 1.4);
     // fromDepth: unknown (NaN) until the depth is
     EXPECT_FALSE(pp.resolved());
-    EXPECT_TRUE(pp.needsDepth());
     EXPECT_TRUE(std::isnan(pp[0].c0));
     pp.resolveSoundSpeeds(0.6, {0.0, -9.81}, "test");
     EXPECT_TRUE(pp.resolved());
@@ -62,8 +61,7 @@ TEST(Eos, SoundSpeedFromTheScene)
     // a given depth and coefficient win over the seeded depth
     auto given = PhaseProperties::fromDictionary(Dictionary::parse(
         "phases (water); water { rho0 1000; soundSpeed { type fromDepth; coefficient 10; depth 2; } }", "p"));
-    EXPECT_FALSE(given.needsDepth());
-    given.resolveSoundSpeeds(0.0, {0.0, -9.81}, "test");
+    given.resolveSoundSpeeds(0.0, {0.0, -9.81}, "test");   // no seeded depth needed
     EXPECT_NEAR(given[0].c0, 10.0 * std::sqrt(9.81 * 2.0), 1e-12);
 }
 

@@ -56,6 +56,29 @@ void expectStillHydrostatic(const SphSolver& s)
 
 } // namespace
 
+// a soundSpeed fromDepth not resolved for the liquid's depth (its c0 NaN) is refused, not run
+TEST(Solver, RefusesAnUnresolvedSoundSpeed)
+{
+    const double dx = 0.05;
+    const SphSchemes s = sphtest::schemes(dx, "hByDx 1.3;");
+    auto pp = PhaseProperties::fromDictionary(Dictionary::parse(
+        "phases (water); water { rho0 1000; soundSpeed { type fromDepth; } }", "phaseProperties"));
+    StateInfo info;
+    info.dx = dx; info.h = s.h; info.phaseNames = {"water"}; info.groupNames = {"tank"};
+    const auto tank = sphtest::makeTank(0.4, 0.3, dx, 3, 1000.0, 1e5, 9.81, 0.4);
+    try
+    {
+        SphSolver solver(tank, info, s, pp, Vector2{0.0, -9.81});
+        ADD_FAILURE() << "an unresolved fromDepth sound speed was accepted";
+    }
+    catch (const FatalError& e)
+    {
+        EXPECT_NE(std::string(e.what()).find("soundSpeed fromDepth was not resolved"), std::string::npos) << e.what();
+    }
+    pp.resolveSoundSpeeds(0.3, {0.0, -9.81}, "test");
+    EXPECT_NO_THROW(SphSolver(tank, info, s, pp, Vector2{0.0, -9.81}));
+}
+
 TEST(Solver, StillWaterStaysHydrostaticPressureInterpolation)
 {
     SphSolver s = sphtest::makeTankSolver(0.02, "pressureInterpolation");

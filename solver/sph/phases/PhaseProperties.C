@@ -87,13 +87,6 @@ PhaseProperties PhaseProperties::fromDictionary(const Dictionary& dict)
     return pp;
 }
 
-bool PhaseProperties::needsDepth() const
-{
-    for (const auto& r : rules_)
-        if (r && r->type == SoundSpeedRule::Type::fromDepth && r->depth == 0.0) return true;
-    return false;
-}
-
 void PhaseProperties::resolveSoundSpeeds(double depth, const Vector2& g, const std::string& depthSource)
 {
     const double gMag = std::hypot(g[0], g[1]);

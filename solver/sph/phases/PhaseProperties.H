@@ -120,8 +120,6 @@ public:
     //- Whether every phase has its B and c0 (false until resolveSoundSpeeds
     //  when a phase's sound speed is fromDepth: B and c0 are NaN until then)
     bool resolved() const { return resolved_; }
-    //- Whether a phase's c0 needs the seeded liquid's depth
-    bool needsDepth() const;
     //- B and c0 of the phases with a fromDepth rule, for the liquid depth
     //  depth [m] (0: unknown) from depthSource (for the message when it is
     //  unknown and needed) and gravity g; FatalError naming the dictionary

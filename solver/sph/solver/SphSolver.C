@@ -22,6 +22,9 @@ SphSolver::SphSolver(ParticleSet particles, StateInfo info, SphSchemes schemes,
     d_.schemes = schemes;
     d_.phases = std::move(phases);
     d_.g = g;
+    if (!d_.phases.resolved())   // a fromDepth sound speed is NaN until then (fromCase resolves it)
+        throw FatalError("constant/phaseProperties: a phase's soundSpeed fromDepth was not resolved for the "
+                         "liquid's depth before the solver started");
     if (d_.info.dx > 0 && !sameParticleSpacing(d_.info.dx, schemes.dx))
     {
         std::ostringstream os;
