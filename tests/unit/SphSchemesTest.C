@@ -147,7 +147,7 @@ TEST(SphSchemes, ProjectionDistanceIsThePressureInterpolationBoundarys)
     EXPECT_DOUBLE_EQ(pa.projectionDistance(), 3.0);
     EXPECT_DOUBLE_EQ(pb.projectionDistance(), 2.0);
     EXPECT_EQ(BoundaryTreatment::table().types(),
-              (std::vector<std::string>{"dynamic", "pressureInterpolation", "Adami2012"}));
+              (std::vector<std::string>{"dynamic", "pressureInterpolation", "Adami2012", "mDBC"}));
 }
 
 TEST(SphSchemes, EveryFamilyHasATable)

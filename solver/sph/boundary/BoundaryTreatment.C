@@ -2,6 +2,7 @@
 
 #include "DynamicBoundary_GomezGesteira2004.H"
 #include "ExtrapolationBoundary_Adami2012.H"
+#include "ModifiedDynamicBoundary_English2022.H"
 #include "PressureInterpolationBoundary_Gong2016.H"
 
 namespace sph
@@ -13,6 +14,7 @@ const BoundaryTreatment::Table& BoundaryTreatment::table()
         Table::model<DynamicBoundary_GomezGesteira2004>(),
         Table::model<PressureInterpolationBoundary_Gong2016>(),
         Table::model<ExtrapolationBoundary_Adami2012>(),
+        Table::model<ModifiedDynamicBoundary_English2022>(),
     });
     return t;
 }

@@ -9,6 +9,8 @@
   - pressureInterpolation PressureInterpolationBoundary_Gong2016.H (default)
   - Adami2012             ExtrapolationBoundary_Adami2012.H (each wall particle
                           from the fluid in its kernel support, eq. 27)
+  - mDBC                  ModifiedDynamicBoundary_English2022.H (each wall particle
+                          from a ghost node mirrored into the fluid, first order)
 
   Each treatment reads its own coefficients from the `boundary` dictionary
   in its constructor (and owns their defaults); `minWallDistance` there is
