@@ -148,6 +148,10 @@ struct StateInfo
     //  viscous forces of wall particles on fluid particles), per unit depth:
     double wallWork = 0.0;                  //!< work [J/m]
     double wallImpulse[2] = {0.0, 0.0};     //!< impulse (momentum) [N s/m]
+    //- What the wall-penetration guard gave the fluid since t = 0 (its put-backs'
+    //  velocity changes, sum m du: not in wallImpulse, which is the pair forces')
+    double guardImpulse[2] = {0.0, 0.0};    //!< impulse [N s/m]
+    std::int64_t guardCorrections = 0;      //!< particle corrections since t = 0
     std::vector<BodyRestart> bodies;        //!< rigid bodies of constant/motionProperties
     //- The liquid's depth as seeded [m] (0: unknown): seedParticles records it for
     //  soundSpeed { type fromDepth; } (PhaseProperties.H), so that every later

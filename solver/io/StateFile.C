@@ -231,6 +231,9 @@ std::vector<unsigned char> fileImage(const std::filesystem::path& file, const Pa
     writeScalarAttr(file, f, "wallWork", info.wallWork);
     writeScalarAttr(file, f, "wallImpulseX", info.wallImpulse[0]);
     writeScalarAttr(file, f, "wallImpulseY", info.wallImpulse[1]);
+    writeScalarAttr(file, f, "guardImpulseX", info.guardImpulse[0]);
+    writeScalarAttr(file, f, "guardImpulseY", info.guardImpulse[1]);
+    writeScalarAttr(file, f, "guardCorrections", info.guardCorrections);
     writeScalarAttr(file, f, "liquidDepth", info.liquidDepth);
     if (!info.bodies.empty())
     {
@@ -380,6 +383,48 @@ void writeState(const std::filesystem::path& file, const ParticleSet& p, const S
 }
 
 
+//- The root group's attributes (StateFile.H's layout) of an open state file
+static StateInfo readInfo(const std::filesystem::path& file, hid_t f)
+{
+    StateInfo in;
+    in.time = readScalarAttr<double>(file, f, "time");
+    in.step = readScalarAttr<std::int64_t>(file, f, "step");
+    in.dt = readScalarAttr<double>(file, f, "dt");
+    in.dx = readScalarAttr<double>(file, f, "dx");
+    in.h = readScalarAttr<double>(file, f, "h");
+    in.phaseNames = readStringsAttr(file, f, "phaseNames");
+    in.groupNames = readStringsAttr(file, f, "groupNames");
+    // optional (files written before they existed): 0
+    const auto optional = [&](const char* name) {
+        return H5Aexists(f, name) > 0 ? readScalarAttr<double>(file, f, name) : 0.0;
+    };
+    in.wallWork = optional("wallWork");
+    in.wallImpulse[0] = optional("wallImpulseX");
+    in.wallImpulse[1] = optional("wallImpulseY");
+    in.guardImpulse[0] = optional("guardImpulseX");
+    in.guardImpulse[1] = optional("guardImpulseY");
+    if (H5Aexists(f, "guardCorrections") > 0)
+    {
+        in.guardCorrections = readScalarAttr<std::int64_t>(file, f, "guardCorrections");
+        if (in.guardCorrections < 0) fail(file, "attribute 'guardCorrections' is negative");
+    }
+    in.liquidDepth = optional("liquidDepth");
+    if (H5Aexists(f, "bodyNames") > 0)
+    {
+        const auto names = readStringsAttr(file, f, "bodyNames");
+        const auto states = readDoubleArrayAttr(file, f, "bodyStates");
+        if (states.size() != 9 * names.size())
+            fail(file, "attribute 'bodyStates' has " + std::to_string(states.size()) + " values for "
+                       + std::to_string(names.size()) + " bodies (9 per body: x y theta u v omega ax ay alpha)");
+        for (std::size_t b = 0; b < names.size(); ++b)
+        {
+            const double* s9 = states.data() + 9 * b;
+            in.bodies.push_back({names[b], s9[0], s9[1], s9[2], s9[3], s9[4], s9[5], s9[6], s9[7], s9[8]});
+        }
+    }
+    return in;
+}
+
 void readState(const std::filesystem::path& file, ParticleSet& p, StateInfo& info)
 {
     namespace fs = std::filesystem;
@@ -405,35 +450,7 @@ void readState(const std::filesystem::path& file, ParticleSet& p, StateInfo& inf
     if (nParticles < 0) fail(file, "attribute 'nParticles' is negative");
     const auto n = static_cast<std::size_t>(nParticles);
 
-    StateInfo in;
-    in.time = readScalarAttr<double>(file, f, "time");
-    in.step = readScalarAttr<std::int64_t>(file, f, "step");
-    in.dt = readScalarAttr<double>(file, f, "dt");
-    in.dx = readScalarAttr<double>(file, f, "dx");
-    in.h = readScalarAttr<double>(file, f, "h");
-    in.phaseNames = readStringsAttr(file, f, "phaseNames");
-    in.groupNames = readStringsAttr(file, f, "groupNames");
-    // optional (files written before they existed): 0
-    const auto optional = [&](const char* name) {
-        return H5Aexists(f, name) > 0 ? readScalarAttr<double>(file, f, name) : 0.0;
-    };
-    in.wallWork = optional("wallWork");
-    in.wallImpulse[0] = optional("wallImpulseX");
-    in.wallImpulse[1] = optional("wallImpulseY");
-    in.liquidDepth = optional("liquidDepth");
-    if (H5Aexists(f, "bodyNames") > 0)
-    {
-        const auto names = readStringsAttr(file, f, "bodyNames");
-        const auto states = readDoubleArrayAttr(file, f, "bodyStates");
-        if (states.size() != 9 * names.size())
-            fail(file, "attribute 'bodyStates' has " + std::to_string(states.size()) + " values for "
-                       + std::to_string(names.size()) + " bodies (9 per body: x y theta u v omega ax ay alpha)");
-        for (std::size_t b = 0; b < names.size(); ++b)
-        {
-            const double* s9 = states.data() + 9 * b;
-            in.bodies.push_back({names[b], s9[0], s9[1], s9[2], s9[3], s9[4], s9[5], s9[6], s9[7], s9[8]});
-        }
-    }
+    StateInfo in = readInfo(file, f);
 
     if (H5Lexists(f, "particles", H5P_DEFAULT) <= 0) fail(file, "group /particles missing");
     H5Id g(H5Gopen2(f, "particles", H5P_DEFAULT), H5Gclose);

@@ -24,6 +24,11 @@
         wallImpulseX, wallImpulseY
                      float64   their impulse on the fluid since t = 0 [N s/m]
                                (these three optional: missing = 0)
+        guardImpulseX, guardImpulseY
+                     float64   the wall-penetration guard's impulse on the fluid since
+                               t = 0 [N s/m] (optional: missing = 0)
+        guardCorrections
+                     int64     the guard's particle corrections since t = 0 (optional)
         bodyNames    string[]  the rigid bodies (optional: none)
         bodyStates   float64[] 9 per body, in bodyNames' order: x y [m] theta [rad]
                                u v [m/s] omega [rad/s] ax ay [m/s^2] alpha [rad/s^2]

@@ -207,18 +207,25 @@ void logSetup(const SphSolver& solver)
 class Progress
 {
     const SphSolver& solver_;
-    const double endTime_, t0_, n_;
-    const std::int64_t step0_;
+    const double endTime_, t0_, n_, nFluid_;
+    const std::int64_t step0_, guard0_;
     const bool tty_;
     const Clock::time_point wall0_;
     Clock::time_point lastReport_, lastWriteWall_;
-    std::int64_t lastWriteStep_;
+    std::int64_t lastWriteStep_, lastWriteGuard_;
+
+    static double fluidCount(const SphSolver& s)
+    {
+        const auto& P = s.particles();
+        return static_cast<double>(std::count(P.kind.begin(), P.kind.end(), std::uint8_t{0}));
+    }
 
 public:
     Progress(const SphSolver& s, double endTime)
     :   solver_(s), endTime_(endTime), t0_(s.time()), n_(static_cast<double>(s.particles().size())),
-        step0_(s.timeIndex()), tty_(isatty(fileno(stderr))), wall0_(Clock::now()),
-        lastReport_(wall0_), lastWriteWall_(wall0_), lastWriteStep_(step0_)
+        nFluid_(fluidCount(s)), step0_(s.timeIndex()), guard0_(s.info().guardCorrections),
+        tty_(isatty(fileno(stderr))), wall0_(Clock::now()),
+        lastReport_(wall0_), lastWriteWall_(wall0_), lastWriteStep_(step0_), lastWriteGuard_(guard0_)
     {}
 
     void written()
@@ -230,9 +237,16 @@ public:
         Info << "Write time " << timeName(solver_.time()) << ": step " << solver_.timeIndex()
              << ", dt " << std::setprecision(4) << solver_.info().dt << std::setprecision(6)
              << ", " << std::scientific << std::setprecision(3) << pss << std::defaultfloat
-             << std::setprecision(6) << " particle-steps/s\n";
+             << std::setprecision(6) << " particle-steps/s";
+        const std::int64_t steps = solver_.timeIndex() - lastWriteStep_;
+        if (solver_.wallGuard().active() && steps > 0)   // the guard's put-backs per step since the last write
+            Info << ", guard " << std::setprecision(3)
+                 << static_cast<double>(solver_.info().guardCorrections - lastWriteGuard_) / static_cast<double>(steps)
+                 << std::setprecision(6) << " per step";
+        Info << "\n";
         lastWriteWall_ = now;
         lastWriteStep_ = solver_.timeIndex();
+        lastWriteGuard_ = solver_.info().guardCorrections;
     }
 
     void stepped()
@@ -267,8 +281,14 @@ public:
              << std::setprecision(4) << (solver_.time() > t0_ ? wall / (solver_.time() - t0_) : 0.0)
              << " wall s per simulated s, " << omp_get_max_threads() << " thread(s)\n";
         if (solver_.wallGuard().active())
+        {
+            const double c = static_cast<double>(solver_.info().guardCorrections - guard0_);
             Info << "Wall penetration guard: " << solver_.wallGuard().corrections()
-                 << " particle corrections (minWallDistance " << solver_.wallGuard().minWallDistance() << " dx)\n";
+                 << " particle corrections (minWallDistance " << solver_.wallGuard().minWallDistance() << " dx), "
+                 << std::setprecision(4) << (steps > 0 ? c / steps : 0.0) << " per step, " << std::scientific
+                 << std::setprecision(3) << (steps > 0 && nFluid_ > 0 ? c / (steps * nFluid_) : 0.0)
+                 << std::defaultfloat << " of the fluid particles per step\n";
+        }
     }
 };
 

@@ -251,6 +251,44 @@ TEST(Solver, WallImpulseIsTheFluidsMomentumChange)
     }
 }
 
+// The wall-penetration guard's bookkeeping: a tank shaken hard enough that the guard puts
+// particles back (A = 3 cm, T = 0.3 s, both treatments): the fluid's momentum is the walls'
+// impulse plus the guard's plus gravity's to rounding (1e-9 of the weight's impulse, as above),
+// and without the guard's column the balance misses by far more than that, so the column is
+// what closes it (measured below); its corrections are counted.
+TEST(Solver, GuardImpulseClosesTheMomentumBalance)
+{
+    for (auto bt : {"pressureInterpolation", "Adami2012"})
+    {
+        SphSolver s = sphtest::makeTankSolver(0.02, bt);
+        s.setMotion(PrescribedMotion::fromDictionary(
+            Dictionary::parse("motion { type oscillatingLinear; amplitude 0.03; period 0.3; function sin; }",
+                              "motionProperties"), {"tank"}));
+        double kicks = 0, dtPrev = 0;
+        while (s.time() < 0.3)
+        {
+            const double dt = s.maxDeltaT(0.3);
+            s.step(dt);
+            kicks += 0.5 * (dtPrev + dt);
+            dtPrev = dt;
+        }
+        const auto& P = s.particles();
+        double M = 0, px = 0, py = 0;
+        for (std::size_t i = 0; i < P.size(); ++i)
+            if (P.kind[i] == 0) { M += P.m[i]; px += P.m[i] * P.u[i]; py += P.m[i] * P.v[i]; }
+        const double scale = M * 9.81 * kicks;
+        const auto& info = s.info();
+        EXPECT_GT(info.guardCorrections, 0) << bt;
+        EXPECT_EQ(static_cast<std::size_t>(info.guardCorrections), s.wallGuard().corrections());
+        EXPECT_NEAR(px, info.wallImpulse[0] + info.guardImpulse[0], 1e-9 * scale) << bt;
+        EXPECT_NEAR(py, info.wallImpulse[1] + info.guardImpulse[1] - M * 9.81 * kicks, 1e-9 * scale) << bt;
+        const double miss = std::hypot(info.guardImpulse[0], info.guardImpulse[1]);
+        EXPECT_GT(miss, 1e-6 * scale) << bt;
+        std::cout << bt << ": " << info.guardCorrections << " guard corrections, guard impulse ("
+                  << info.guardImpulse[0] << ", " << info.guardImpulse[1] << ") N s/m, weight's " << scale << "\n";
+    }
+}
+
 TEST(Solver, DivergenceNamesStepTimeAndParticle)
 {
     SphSolver s = sphtest::makeTankSolver(0.03, "pressureInterpolation");

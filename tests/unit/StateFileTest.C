@@ -67,6 +67,9 @@ sph::StateInfo someInfo()
     info.phaseNames = {"water", "air"};
     info.groupNames = {"tank", "wedge", "a name with spaces; and a semicolon"};
     info.liquidDepth = 0.6 + 1e-13;
+    info.wallImpulse[0] = 1.0 / 7.0; info.wallImpulse[1] = -2.0 / 3.0;
+    info.guardImpulse[0] = 1e-3 / 3.0; info.guardImpulse[1] = -0.1 / 7.0;
+    info.guardCorrections = 9876543210LL;
     return info;
 }
 
@@ -140,6 +143,12 @@ TEST(StateFile, roundTripIsBitwiseForEveryField)
     EXPECT_EQ(qi.phaseNames, info.phaseNames);
     EXPECT_EQ(qi.groupNames, info.groupNames);
     EXPECT_TRUE(bitwiseEqual(qi.liquidDepth, info.liquidDepth));   // soundSpeed fromDepth: the same c0 on restart
+    for (int k = 0; k < 2; ++k)   // the walls' and the guard's running totals continue over a restart
+    {
+        EXPECT_TRUE(bitwiseEqual(qi.wallImpulse[k], info.wallImpulse[k]));
+        EXPECT_TRUE(bitwiseEqual(qi.guardImpulse[k], info.guardImpulse[k]));
+    }
+    EXPECT_EQ(qi.guardCorrections, info.guardCorrections);
 }
 
 

@@ -165,8 +165,11 @@ void WallPenetrationGuard::apply(SolverData& d)
                 {
                     P.u[a] += (uwn - un) * nx;
                     P.v[a] += (uwn - un) * ny;
+                    d.info.guardImpulse[0] += P.m[a] * (uwn - un) * nx;
+                    d.info.guardImpulse[1] += P.m[a] * (uwn - un) * ny;
                 }
                 ++corrections_;
+                ++d.info.guardCorrections;
             }
         });
     }

@@ -41,6 +41,13 @@
   those that can have crossed in the last step. A particle further behind a
   segment is on the far side of a thin body, not through it.
 
+  Bookkeeping (issue 13): what the put-backs' velocity changes give the
+  fluid, sum m du, is added to StateInfo::guardImpulse (walls.dat's
+  guardImpulseX/Y: with the walls' impulse and gravity's it closes the
+  fluid's momentum balance) and each correction to guardCorrections (the
+  log's "guard" figure per step, the run summary's share of the fluid per
+  step); both are in the state file, so a restart continues them.
+
   Serial loop over the wall segments, deterministic; cost ~ one box search
   per segment.
 \*---------------------------------------------------------------------------*/

@@ -29,8 +29,11 @@ Energy::Energy(const std::string& name, const Dictionary& dict, const SolverData
     wallTable_ = &addTable("walls.dat",
                            {"What the walls and bodies give the fluid (their particles' pressure and viscous "
                             "forces): force [N/m] and power [W/m] of the last step (nan on saved times), "
-                            "impulse [N s/m] and work [J/m] since t = 0"},
-                           {"forceX", "forceY", "power", "impulseX", "impulseY", "work"});
+                            "impulse [N s/m] and work [J/m] since t = 0; the wall-penetration guard's impulse "
+                            "[N s/m] and particle corrections since t = 0 (fluid momentum - its initial value = "
+                            "impulse + guardImpulse + gravity's impulse)"},
+                           {"forceX", "forceY", "power", "impulseX", "impulseY", "work", "guardImpulseX",
+                            "guardImpulseY", "guardCorrections"});
 }
 
 
@@ -68,7 +71,8 @@ void Energy::sample(const SolverData& d)
     const bool now = d.haveWallForce;
     wallTable_->writeRow(d.info.time, {now ? d.wallForce[0] : nan, now ? d.wallForce[1] : nan,
                                        now ? d.wallPower : nan, d.info.wallImpulse[0], d.info.wallImpulse[1],
-                                       d.info.wallWork});
+                                       d.info.wallWork, d.info.guardImpulse[0], d.info.guardImpulse[1],
+                                       static_cast<double>(d.info.guardCorrections)});
 }
 
 } // namespace sph

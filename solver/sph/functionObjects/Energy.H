@@ -37,10 +37,15 @@
   walls, which do no work).
       impulseX impulseY, work
                        their integrals since t = 0 [N s/m], [J/m]
+      guardImpulseX guardImpulseY, guardCorrections
+                       what the wall-penetration guard's put-backs gave the
+                       fluid since t = 0 (sum m du of the velocity it
+                       removed into the wall, [N s/m]) and how many it made
+                       (WallPenetrationGuard.H); not part of F
 
   F and P are those of the last step (velocities u^n of its start); the
   integrals are summed every step with the leapfrog's kick dt (so the
-  fluid's momentum is exactly the impulse plus gravity's, to rounding:
+  fluid's momentum is exactly the impulse plus the guard's plus gravity's, to rounding:
   unit test SolverTest.C) and are kept in the state file, so they continue
   over a restart. With fixed walls the work is 0 and the impulse balances
   the weight. The work goes into the fluid's mechanical energy (energy.dat),

@@ -99,7 +99,7 @@ run = sphtools.run_summary(".")
 path = sphtools.write_validation(".", {
     "case": "damBreak/boxObstacle", "dx": dx, "particles": run["particles"], "steps": run["steps"],
     "wallTime": run["wallTime"], "particleStepsPerSecond": run["particleStepsPerSecond"],
-    "threads": run["threads"], "frontErrorMaxBy_L": front_err, "THitBox": T_hit,
+    "threads": run["threads"], "guardShare": run["guardShare"], "frontErrorMaxBy_L": front_err, "THitBox": T_hit,
     "peakFx": float(fx[k]), "TPeakFx": float(tf[k] * TS), "impulseX": impulse,
     "statesChecked": states, "waterInsideBoxOrFloor": leaks, "TMax": float(T.max()),
 })

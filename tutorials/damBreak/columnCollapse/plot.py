@@ -63,7 +63,7 @@ run = sphtools.run_summary(".")
 path = sphtools.write_validation(".", {
     "case": "damBreak/columnCollapse", "dx": dx, "particles": run["particles"], "steps": run["steps"],
     "wallTime": run["wallTime"], "particleStepsPerSecond": run["particleStepsPerSecond"],
-    "threads": run["threads"], "frontErrorMaxBy_a": front_err, "frontSpeedRatio": speed_ratio, "heightErrorMax": height_err,
+    "threads": run["threads"], "guardShare": run["guardShare"], "frontErrorMaxBy_a": front_err, "frontSpeedRatio": speed_ratio, "heightErrorMax": height_err,
     "TMax": float(T.max()),
 })
 print("wrote frontVsMartinMoyce.png and", path)

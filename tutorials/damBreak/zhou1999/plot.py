@@ -113,7 +113,7 @@ run = sphtools.run_summary(".")
 path = sphtools.write_validation(".", {
     "case": "damBreak/zhou1999", "dx": dx, "particles": run["particles"], "steps": run["steps"],
     "wallTime": run["wallTime"], "particleStepsPerSecond": run["particleStepsPerSecond"],
-    "threads": run["threads"], "h1RmsError": h1_rms, "h2RmsError": h2_rms, "p1PeakRatio": p1_ratio, "pMeanRatio": pm_ratio,
+    "threads": run["threads"], "guardShare": run["guardShare"], "h1RmsError": h1_rms, "h2RmsError": h2_rms, "p1PeakRatio": p1_ratio, "pMeanRatio": pm_ratio,
     "tStarMax": float(ts.max()),
 })
 print("wrote zhou1999Gauges.png, zhou1999Snapshots.png and", path)

@@ -186,7 +186,7 @@ for name, r in runs.items():
     run = sphtools.run_summary("." if name == "twoPhase" else name)
     row = {"case": "damBreak/zhou1999TwoPhase/" + name, "dx": dx, "particles": run["particles"],
            "steps": run["steps"], "wallTime": run["wallTime"],
-           "particleStepsPerSecond": run["particleStepsPerSecond"], "threads": run["threads"],
+           "particleStepsPerSecond": run["particleStepsPerSecond"], "threads": run["threads"], "guardShare": run["guardShare"],
            "h1RmsError": rms_vs(r, e1t, e1, "h1", 3.0, 5.5), "h2RmsError": rms_vs(r, e2t, e2, "h2", 2.3, 6.3),
            "pMeanRatio": p_mean_ratio(r), "tStarMax": float(r["ts"].max()),
            "h1SingleTwoRms": diff.get("h1", float("nan")) if name == "twoPhase" else float("nan"),

@@ -63,7 +63,7 @@ pi, dy = rows.get("pressureInterpolation", {}), rows.get("dynamic", {})
 path = sphtools.write_validation(".", {
     "case": "hydrostatic/tank", "dx": dx, "particles": run["particles"], "steps": run["steps"],
     "wallTime": run["wallTime"], "particleStepsPerSecond": run["particleStepsPerSecond"],
-    "threads": run["threads"],
+    "threads": run["threads"], "guardShare": run["guardShare"],
     "bottomPressureError": pi.get("bottomPressureError", float("nan")),
     "maxSpeedBySqrtGH": pi.get("maxSpeedBySqrtGH", float("nan")),
     "bottomPressureErrorDynamic": dy.get("bottomPressureError", float("nan")),

@@ -58,21 +58,29 @@ def postprocessing(case, function, filename):
 
 
 def run_summary(case, app="twoPhaseSph"):
-    """Parse the 'Run summary' line of log.<app>."""
+    """Parse the 'Run summary' line of log.<app> (and the guard's line after it: guardShare, its
+    corrections per fluid particle and step; nan where the guard is off)."""
     path = os.path.join(case, f"log.{app}")
-    out = {"particles": float("nan"), "steps": float("nan"), "wallTime": float("nan"),
-           "particleStepsPerSecond": float("nan"), "threads": float("nan")}
+    nan = float("nan")
+    out = {"particles": nan, "steps": nan, "wallTime": nan, "particleStepsPerSecond": nan, "threads": nan,
+           "guardShare": nan}
     if not os.path.exists(path):
         return out
     pat = re.compile(r"Run summary: (\d+) particles, (\d+) steps, ([0-9.eE+-]+) s wall, "
                      r"([0-9.eE+-]+) particle-steps/s, .*?(\d+) thread")
+    # the wall-penetration guard's corrections per fluid particle and step (absent: guard off)
+    guard = re.compile(r"Wall penetration guard: \d+ particle corrections .*?, ([0-9.eE+-]+) of the fluid "
+                       r"particles per step")
     with open(path) as f:
         for line in f:
             m = pat.search(line)
             if m:
                 out = {"particles": int(m.group(1)), "steps": int(m.group(2)),
                        "wallTime": float(m.group(3)), "particleStepsPerSecond": float(m.group(4)),
-                       "threads": int(m.group(5))}
+                       "threads": int(m.group(5)), "guardShare": nan}
+            g = guard.search(line)
+            if g:
+                out["guardShare"] = float(g.group(1))
     return out
 
 

@@ -105,7 +105,7 @@ for (om, bt), r in runs.items():
     rows.append({
         "case": "sloshing/chen2013Roll", "omega": float(om), "boundary": bt, "dx": r["dx"],
         "particles": r["run"]["particles"], "steps": r["run"]["steps"], "wallTime": r["run"]["wallTime"],
-        "particleStepsPerSecond": r["run"]["particleStepsPerSecond"], "threads": r["run"]["threads"],
+        "particleStepsPerSecond": r["run"]["particleStepsPerSecond"], "threads": r["run"]["threads"], "guardShare": r["run"]["guardShare"],
         "theta0Deg": float(np.degrees(r["theta0"])), "endTime": float(r["t"].max()),
         "qsAmplitude": qs_amp, "pAmplitude": r["pAmp"], "pAmplitudeRatio": r["pAmp"] / qs_amp,
         "pRmsErrorQs": float(np.sqrt(np.mean((pf[good] - qs[good]) ** 2)) / P0),

@@ -103,7 +103,7 @@ for v in variants:
         "case": "sloshing/faltinsen2000" + ("" if v["case"] == "." else "/" + v["case"]),
         "boundary": v["boundary"], "dx": v["dx"], "particles": run["particles"], "steps": run["steps"],
         "wallTime": run["wallTime"], "particleStepsPerSecond": run["particleStepsPerSecond"],
-        "threads": run["threads"], "amplitude": A, "period": T, "tEnd": float(t.max()),
+        "threads": run["threads"], "guardShare": run["guardShare"], "amplitude": A, "period": T, "tEnd": float(t.max()),
         "corrLinear": sphtools.correlation(z[w], lin[w]), "rmsLinear": rms,
         "rmsLinearRel": rms / float(np.abs(lin[w]).max()),
         "maxElevation": float(np.nanmax(z)), "maxElevation4T": float(np.nanmax(z[w])),

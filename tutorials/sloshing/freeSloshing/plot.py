@@ -70,7 +70,7 @@ for case, boundary in CASES:
                or sphtools.dictionary_value(case, "system/sphSchemes", "particleSpacing"))
     rows.append({"case": "sloshing/freeSloshing" + ("" if case == "." else "/" + case), "boundary": boundary,
                  "dx": dx, "particles": run["particles"], "steps": run["steps"], "wallTime": run["wallTime"],
-                 "particleStepsPerSecond": run["particleStepsPerSecond"], "threads": run["threads"],
+                 "particleStepsPerSecond": run["particleStepsPerSecond"], "threads": run["threads"], "guardShare": run["guardShare"],
                  "period": r["period"], "periodError": r["period"] / T1 - 1, "crossings": r["crossings"],
                  "swingFirst": r["swings"][0], "swingLast": r["swings"][-1], "decayPerPeriod": r["decay"],
                  "tEnd": float(r["t"].max())})

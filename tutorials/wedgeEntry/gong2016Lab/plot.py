@@ -205,7 +205,7 @@ run = sphtools.run_summary(".")
 inside = sphtools.fluid_inside_body(".", "wedge", lambda x, y, th: sphtools.wedge_corners(x, y, th, BREADTH, BETA))
 row = {"case": "wedgeEntry/gong2016Lab", "dx": dx, "particles": run["particles"], "steps": run["steps"],
        "wallTime": run["wallTime"], "particleStepsPerSecond": run["particleStepsPerSecond"],
-       "threads": run["threads"], "tEnd": float(ts.max()), "vWagnerWetRatio": wet_ratio("wagner"),
+       "threads": run["threads"], "guardShare": run["guardShare"], "tEnd": float(ts.max()), "vWagnerWetRatio": wet_ratio("wagner"),
        "tClosure": tClosure,
        "cavityVolumeClosure": float(cav["volume"][closed[0]]) if len(closed) else float("nan"),
        "cavityVolumeMax": float(np.nanmax(cav["volume"])) if len(closed) else 0.0,

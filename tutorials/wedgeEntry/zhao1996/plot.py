@@ -179,7 +179,7 @@ for name, r in runs.items():
                                         lambda x, y, th: sphtools.wedge_corners(x, y, th, BREADTH, BETA))
     row = {"case": "wedgeEntry/zhao1996/" + name, "dx": dx, "particles": run["particles"], "steps": run["steps"],
            "wallTime": run["wallTime"], "particleStepsPerSecond": run["particleStepsPerSecond"],
-           "threads": run["threads"], "tEnd": float(r["ts"].max()), "vEnd": float(r["V"][-1]),
+           "threads": run["threads"], "guardShare": run["guardShare"], "tEnd": float(r["ts"].max()), "vEnd": float(r["V"][-1]),
            "vSingleTwoRms": diff.get("rms", float("nan")) if name == "twoPhase" else float("nan"),
            "vSingleTwoMax": diff.get("max", float("nan")) if name == "twoPhase" else float("nan"),
            "forceRatio": force_ratio(r, free),
