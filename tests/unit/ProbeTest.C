@@ -269,6 +269,43 @@ TEST(Probes, WallProbeOnSurface)
     EXPECT_TRUE(std::isnan(probesOf(l2).lastValues()[0][0]));
 }
 
+// interpolationScheme MLS: the same wall point read from the fluid alone by a first-order MLS
+// fit gives the hydrostatic rho g H to round-off (the field is linear on the lattice), whatever
+// the wall particles hold (their pressure set to nonsense here: the Shepard wall probe moves
+// with it, the MLS one does not), and an interior probe as exactly. The documented Shepard
+// errors above (0.64 and 0.12 rho g dx) are what this sensor removes.
+TEST(Probes, MlsWallProbeIsExactForHydrostatics)
+{
+    TmpDir tmp("sphProbeTest");
+    const double H = 0.3;
+    SolverData d = emptyData();
+    addWater(d, 0.5, H);
+    addBottomWall(d, 0.5, H);
+    for (std::size_t i = 0; i < d.p.size(); ++i)
+        if (!d.p.isFluid(i)) d.p.p[i] = 1e6;
+    auto l = build("mls { type probes; fields (p rho); probeLocations ((0.253 0) (0.253 0.1)); wallProbes on;"
+                   " interpolationScheme MLS; }"
+                   "shepard { type probes; fields (p); probeLocations ((0.253 0)); wallProbes on; }",
+                   d, tmp.path);
+    l.execute(d, true);
+    const auto& mls = probesOf(l, 0);
+    EXPECT_TRUE(mls.isWallProbe(0));
+    EXPECT_NEAR(mls.lastValues()[0][0], rho0 * g * H, 1e-9 * rho0 * g * H);
+    EXPECT_NEAR(mls.lastValues()[0][1], rho0 * g * (H - 0.1), 1e-9 * rho0 * g * H);
+    EXPECT_GT(probesOf(l, 1).lastValues()[0][0], 2 * rho0 * g * H) << "the Shepard wall probe reads the walls";
+    // an unknown scheme names file, line and key
+    try
+    {
+        build("bad { type probes; fields (p); probeLocations ((0.253 0)); interpolationScheme cubic; }", d,
+              tmp.path / "bad");
+        ADD_FAILURE() << "interpolationScheme cubic accepted";
+    }
+    catch (const FatalError& e)
+    {
+        EXPECT_NE(std::string(e.what()).find("interpolationScheme"), std::string::npos) << e.what();
+    }
+}
+
 // A wall probe follows its wall: after a rigid translation of everything
 // (fluid and wall) by (0.1, 0.05) the wall probe has moved with it and
 // reads the same pressure (to rounding); a fluid probe stays fixed in space.

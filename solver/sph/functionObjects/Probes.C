@@ -4,6 +4,7 @@
 #include "Log.H"
 #include "NumberFormat.H"
 
+#include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -29,6 +30,32 @@ std::string pointText(const Vector2& r)
 bool isSurfaceParticle(const ParticleSet& p, std::size_t i)
 {
     return !p.isFluid(i) && p.layer[i] == 0 && p.nx[i] * p.nx[i] + p.ny[i] * p.ny[i] > 0.25;
+}
+
+//- First-order moving-least-squares values at (xa, ya) from the fluid (interpolationScheme MLS):
+//  f = beta . sum_b f_b V_b W_ab (1, x_ab, y_ab), beta = A^-1 (1, 0, 0), A = sum_b V_b W_ab e e^T
+//  (the re-initialisation's MLS, MlsReinit_ColagrossiLandrini2003.H): exact for a linear field,
+//  also where the support is cut by a wall or the free surface. The Shepard sums are rescaled
+//  to the MLS values (sp = p_MLS sw, ...) where A is well conditioned (the re-initialisation's
+//  test: det of A with its moments scaled by h above 1e-3 A00^3); else they stay Shepard's.
+template<class Kernel>
+void mlsValues(const ParticleSet& p, const ParticleSubsetSearch& fluid, const Kernel& K, double xa, double ya,
+               double& sp, double& srho, double& su, double& sv, double sw)
+{
+    Eigen::Matrix3d A = Eigen::Matrix3d::Zero();
+    Eigen::Matrix<double, 3, 4> S = Eigen::Matrix<double, 3, 4>::Zero();   // columns p rho u v
+    fluid.forEachWithin(xa, ya, [&](std::size_t k, double r) {
+        const std::size_t i = fluid.index()[k];
+        const double w = K.W(r) * fluid.volume()[k];
+        const Eigen::Vector3d e(1.0, (xa - p.x[i]) / K.h, (ya - p.y[i]) / K.h);   // moments scaled by h
+        A.noalias() += w * e * e.transpose();
+        S.noalias() += w * e * Eigen::RowVector4d(p.p[i], p.rho[i], p.u[i], p.v[i]);
+    });
+    const double det = A.determinant();
+    if (!(det > 1e-3 * A(0, 0) * A(0, 0) * A(0, 0))) return;
+    const Eigen::RowVector3d beta = A.inverse().col(0).transpose();   // A symmetric
+    const Eigen::RowVector4d f = beta * S;
+    sp = f(0) * sw; srho = f(1) * sw; su = f(2) * sw; sv = f(3) * sw;
 }
 
 } // namespace
@@ -68,7 +95,8 @@ void warnOutsideParticles(const SolverData& d, const Dictionary& dict, const std
 } // namespace
 
 Probes::Probes(const std::string& name, const Dictionary& dict, const SolverData& d, const SampleOutput& out)
-:   FunctionObjectBase(name, dict, out, {"fields", "probeLocations", "wallProbes", SamplingFrame::key}),
+:   FunctionObjectBase(name, dict, out, {"fields", "probeLocations", "wallProbes", "interpolationScheme",
+                                     SamplingFrame::key}),
     frame_(SamplingFrame::read(dict, d, out))
 {
     locations_ = dict.get<std::vector<Vector2>>("probeLocations");
@@ -113,6 +141,7 @@ Probes::Probes(const std::string& name, const Dictionary& dict, const SolverData
 
     // tank frame: where the points are now (the walls have moved since t = 0
     // when probeParticles starts at a later time)
+    mls_ = dict.getChoiceOrDefault("interpolationScheme", {"shepard", "MLS"}, "shepard") == "MLS";
     given_ = locations_;
     for (auto& r : locations_) r = frame_.toLab(r, d.info.time);
     anchors_.assign(locations_.size(), Anchor{});
@@ -124,7 +153,10 @@ Probes::Probes(const std::string& name, const Dictionary& dict, const SolverData
     for (std::size_t i = 0; i < locations_.size(); ++i)
     {
         std::string l = "Probe " + std::to_string(i) + " " + pointText(given_[i]) + frame_.headerNote();
-        if (isWallProbe(i)) l += " wall probe (p includes wall particles of layer 0; moves with the wall)";
+        if (isWallProbe(i))
+            l += mls_ ? " wall probe (first-order MLS of the fluid alone; moves with the wall)"
+                      : " wall probe (p includes wall particles of layer 0; moves with the wall)";
+        else if (mls_) l += " (first-order MLS)";
         header.push_back(l);
     }
     for (auto& f : fields_)
@@ -222,7 +254,7 @@ void Probes::sample(const SolverData& d)
     bool anyWall = false;
     for (std::size_t a = 0; a < anchors_.size(); ++a) anyWall = anyWall || isWallProbe(a);
     fluid_.build(p, sc.support, sc.dx * sc.dx, [&p](std::size_t i) { return p.isFluid(i); });
-    if (anyWall)
+    if (anyWall && !mls_)
         wall_.build(p, sc.support, sc.dx * sc.dx,
                     [&p](std::size_t i) { return !p.isFluid(i) && p.layer[i] == 0; });
 
@@ -247,7 +279,9 @@ void Probes::sample(const SolverData& d)
                 if (ph < nPhases) alpha[ph] += w;
             });
             double swp = sw, spw = sp;
-            if (isWallProbe(a) && sw > 0.0)
+            if (mls_ && sw > 0.0) mlsValues(p, fluid_, kernel, xa, ya, sp, srho, su, sv, sw);
+            if (mls_) swp = sw, spw = sp;
+            else if (isWallProbe(a) && sw > 0.0)
                 wall_.forEachWithin(xa, ya, [&](std::size_t k, double r) {
                     const double w = kernel.W(r) * wall_.volume()[k];
                     swp += w;

@@ -61,6 +61,17 @@
   always written in the lab frame.
 
       frame           lab;                  // lab (default) | tank
+
+  interpolationScheme MLS (default shepard; beyond OpenFOAM's probes, issue
+  13): p, rho and U from a first-order moving-least-squares fit of the fluid
+  particles alone (the density re-initialisation's MLS), exact for a linear
+  field also where a wall or the free surface cuts the support: at a wall
+  point the hydrostatic pressure is read to round-off whatever the wall
+  particles hold, so wall treatments are compared on one sensor (with
+  wallProbes on the probe still follows its wall, but no wall particle
+  enters). Where the fit is ill-conditioned (a few particles at a splash's
+  tip) the Shepard value is kept. Phase fractions stay Shepard averages (in
+  [0, 1]).
 \*---------------------------------------------------------------------------*/
 #pragma once
 
@@ -110,6 +121,7 @@ private:
     std::vector<Vector2> locations_;   //!< where they are now (lab)
     std::vector<Anchor> anchors_;
     std::vector<std::vector<double>> values_;
+    bool mls_ = false;                 //!< interpolationScheme MLS
     ParticleSubsetSearch fluid_, wall_;
 
     void attachToWalls(const SolverData& d, const Dictionary& dict);

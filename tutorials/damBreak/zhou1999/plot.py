@@ -10,6 +10,14 @@ Errors written to postProcessing/validation.dat:
                            (the SPH signal averaged over the 90 mm sensor face and
                            low-passed by the paper's Chebyshev filter first)
   pMeanRatio               mean wall pressure over t* 3-5.5 / measured mean there
+  p2PeakRatio              second peak (t* 5.5-6.5, the plunging jet's return) / the
+                           measured peak there (filtered as p1PeakRatio)
+  ...MLS                   the same three read by the wallPressureMLS sensor: the same
+                           face from the fluid alone by a first-order MLS fit (the one
+                           sensor on which wall treatments compare; issue 13)
+  h1RmsErrorTo8, h2RmsErrorTo8
+                           the gauges' RMS over the whole record to t* = 8 (the reflected
+                           bore reaches H2 at t* 6.5-7.5, after the paper's windows)
 Plots: zhou1999Gauges.png, zhou1999Snapshots.png (the paper's instants, nearest
 written times).
 """
@@ -36,12 +44,8 @@ chi = float(sphtools.dictionary_value(".", "constant/phaseProperties.variant", "
             or sphtools.dictionary_value(".", "constant/phaseProperties", "backgroundPressure") or 0.0)
 
 _, gauges = sphtools.postprocessing(".", "gauges", "height")
-_, pw = sphtools.postprocessing(".", "wallPressure", "p")
 ts = gauges[:, 0] / TS
 h1, h2 = gauges[:, 1] / H, gauges[:, 2] / H
-tp = pw[:, 0] / TS
-# the sensor-face average of the probes (the 90 mm transducer integrates over its face)
-p = np.mean(np.where(np.isfinite(pw[:, 1:]), pw[:, 1:] - chi, 0.0), axis=1) / (RHO * G * H)
 
 zhou = sphtools.zhou1999_data()
 e1t, e1 = zhou["h1"]
@@ -59,22 +63,42 @@ def rms(te, he, lo, hi):
 
 h1_rms = rms(e1t, e1, 3.0, 5.5)
 h2_rms = rms(e2t, e2, 2.3, 6.3)
-# the SPH pressure low-passed as in the paper (Allrun: chebyshevFilter, 10/20 Hz, 1 dB, zero
-# phase); without that file, a 0.01 s running mean
-filtered = os.path.join("postProcessing", "wallPressure", "0", "p.filtered")
-if os.path.exists(filtered):
-    _, pf = sphtools.read_probe_file(filtered)
-    # filtered over the whole record, dry samples read as chi (chebyshevFilter -fillNaN chi)
-    ps = np.interp(pw[:, 0], pf[:, 0], np.mean(pf[:, 1:] - chi, axis=1)) / (RHO * G * H)
-    filter_label = "Chebyshev 10/20 Hz (the paper's filter)"
-else:
-    win = max(1, int(round(0.01 / max(np.median(np.diff(pw[:, 0])), 1e-9))))
-    ps = np.convolve(p, np.ones(win) / win, mode="same")
-    filter_label = "0.01 s running mean"
-sel = (tp >= 2.4) & (tp <= 3.6)
-p1_ratio = float(ps[sel].max() / 0.684) if sel.any() else float("nan")
-selm = (ept >= 3.0) & (ept <= min(5.5, tp.max()))
-pm_ratio = float(np.mean(np.interp(ept[selm], tp, p)) / np.mean(ep[selm] / (RHO * G * H))) if selm.any() else float("nan")
+h1_rms8 = rms(e1t, e1, 0.0, 8.0)
+h2_rms8 = rms(e2t, e2, 0.0, 8.0)
+EP2 = float(ep[(ept >= 5.5) & (ept <= 6.5)].max() / (RHO * G * H))   # the measured second peak
+
+
+def sensor(name):
+    """The sensor-face average of probes 'name' (gauge pressure / rho g H, dry = 0), filtered as
+    the paper (Allrun: chebyshevFilter 10/20 Hz, 1 dB, zero phase, over the whole record with dry
+    samples read as chi; without that file a 0.01 s running mean), and its three ratios."""
+    _, pw = sphtools.postprocessing(".", name, "p")
+    tp = pw[:, 0] / TS
+    # the 90 mm transducer integrates over its face
+    p = np.mean(np.where(np.isfinite(pw[:, 1:]), pw[:, 1:] - chi, 0.0), axis=1) / (RHO * G * H)
+    filtered = os.path.join("postProcessing", name, "0", "p.filtered")
+    if os.path.exists(filtered):
+        _, pf = sphtools.read_probe_file(filtered)
+        ps = np.interp(pw[:, 0], pf[:, 0], np.mean(pf[:, 1:] - chi, axis=1)) / (RHO * G * H)
+        label = "Chebyshev 10/20 Hz (the paper's filter)"
+    else:
+        win = max(1, int(round(0.01 / max(np.median(np.diff(pw[:, 0])), 1e-9))))
+        ps = np.convolve(p, np.ones(win) / win, mode="same")
+        label = "0.01 s running mean"
+    nan = float("nan")
+    sel = (tp >= 2.4) & (tp <= 3.6)
+    p1 = float(ps[sel].max() / 0.684) if sel.any() else nan
+    sel2 = (tp >= 5.5) & (tp <= 6.5)
+    p2 = float(ps[sel2].max() / EP2) if sel2.any() and tp.max() >= 6.5 else nan
+    selm = (ept >= 3.0) & (ept <= min(5.5, tp.max()))
+    pm = float(np.mean(np.interp(ept[selm], tp, p)) / np.mean(ep[selm] / (RHO * G * H))) if selm.any() else nan
+    return {"t": tp, "p": p, "ps": ps, "label": label, "p1": p1, "pm": pm, "p2": p2}
+
+
+wall = sensor("wallPressure")
+mls = sensor("wallPressureMLS")
+tp, p, ps, filter_label = wall["t"], wall["p"], wall["ps"], wall["label"]
+p1_ratio, pm_ratio = wall["p1"], wall["pm"]
 
 plt = sphtools.matplotlib_pyplot()
 fig, ax = plt.subplots(3, 1, figsize=(9, 10), sharex=True)
@@ -85,9 +109,12 @@ ax[1].plot(ts, h2, "b-"); ax[1].plot(e2t, e2 / H, "k.", ms=3)
 ax[1].set_ylabel("H2: h / H"); ax[1].set_title(f"gauge 2 (x = 2.228 m): RMS error t* 2.3-6.3 = {h2_rms:.3f} H")
 ax[2].plot(tp, p, "b-", lw=0.5, alpha=0.5, label="raw")
 ax[2].plot(tp, ps, "b-", label=filter_label)
+ax[2].plot(mls["t"], mls["ps"], "g-", lw=1, label="the same face, first-order MLS of the fluid (filtered)")
 ax[2].plot(ept, ep / (RHO * G * H), "k.", ms=3, label="Zhou et al. (1999)")
 ax[2].set_ylabel(r"$p / \rho g H$")
-ax[2].set_title(f"right wall, sensor 0.115-0.205 m: first peak / measured = {p1_ratio:.2f}, mean t* 3-5.5 / measured = {pm_ratio:.2f}")
+ax[2].set_title(f"right wall, sensor 0.115-0.205 m: peaks / measured {p1_ratio:.2f}, {wall['p2']:.2f} "
+                f"(MLS {mls['p1']:.2f}, {mls['p2']:.2f}), mean t* 3-5.5 {pm_ratio:.2f} (MLS {mls['pm']:.2f})",
+                fontsize=10)
 ax[2].set_ylim(-1.0, 2.5)
 ax[2].set_xlabel(r"$t\sqrt{g/H}$")
 for a in ax:
@@ -114,6 +141,7 @@ path = sphtools.write_validation(".", {
     "case": "damBreak/zhou1999", "dx": dx, "particles": run["particles"], "steps": run["steps"],
     "wallTime": run["wallTime"], "particleStepsPerSecond": run["particleStepsPerSecond"],
     "threads": run["threads"], "guardShare": run["guardShare"], "h1RmsError": h1_rms, "h2RmsError": h2_rms, "p1PeakRatio": p1_ratio, "pMeanRatio": pm_ratio,
-    "tStarMax": float(ts.max()),
+    "tStarMax": float(ts.max()), "p2PeakRatio": wall["p2"], "p1PeakRatioMLS": mls["p1"], "pMeanRatioMLS": mls["pm"],
+    "p2PeakRatioMLS": mls["p2"], "h1RmsErrorTo8": h1_rms8, "h2RmsErrorTo8": h2_rms8,
 })
 print("wrote zhou1999Gauges.png, zhou1999Snapshots.png and", path)
