@@ -157,6 +157,38 @@ TEST(Solver, MirroredWallVelocityDoublesTheWallShareOfContinuity)
     EXPECT_THROW(sphtest::makeTankSolver(0.02, "dynamic; mirrorVelocity on"), FatalError);
 }
 
+// boundary { noSlip on; }: the artificial viscosity sees wall neighbours at the mirrored
+// velocity, so its part of what the walls give the fluid doubles exactly. The water moves at
+// (0.1, -0.1) m/s (into the floor: Pi acts); the pressures are those of the water at rest (they
+// depend on density only), so the walls' share at rest is the pressure part and
+// a_on - a_rest = 2 (a_off - a_rest) particle by particle.
+TEST(Solver, NoSlipDoublesTheWallShareOfTheViscosity)
+{
+    std::vector<double> share[3];   // at rest; moving, noSlip off; moving, on
+    for (int run = 0; run < 3; ++run)
+    {
+        SphSolver s = sphtest::makeTankSolver(0.02, std::string("pressureInterpolation; noSlip ")
+                                                        + (run == 2 ? "on" : "off"));
+        auto& P = const_cast<ParticleSet&>(s.particles());
+        for (std::size_t i = 0; i < P.size(); ++i)
+            if (P.kind[i] == 0 && run > 0) { P.u[i] = 0.1; P.v[i] = -0.1; }
+        s.preSolve();
+        s.boundaryPressure();
+        s.forces();
+        for (std::size_t i = 0; i < P.size(); ++i)
+            if (P.kind[i] == 0) { share[run].push_back(s.data().wax[i]); share[run].push_back(s.data().way[i]); }
+    }
+    std::size_t viscous = 0;
+    for (std::size_t k = 0; k < share[0].size(); ++k)
+    {
+        const double off = share[1][k] - share[0][k], on = share[2][k] - share[0][k];
+        if (off != 0.0) ++viscous;
+        EXPECT_NEAR(on, 2.0 * off, 1e-9 * (std::abs(share[0][k]) + std::abs(off)) + 1e-300) << k;
+    }
+    EXPECT_GT(viscous, 20u);
+    EXPECT_THROW(sphtest::makeTankSolver(0.02, "dynamic; noSlip on"), FatalError);
+}
+
 TEST(Solver, StillWaterStaysPutDynamicBoundary)
 {
     SphSolver s = sphtest::makeTankSolver(0.02, "dynamic");

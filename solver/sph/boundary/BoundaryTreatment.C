@@ -25,9 +25,11 @@ std::unique_ptr<BoundaryTreatment> BoundaryTreatment::New(const Dictionary& sphS
     if (const Dictionary* d = sphSchemes.findDict("boundary"))
     {
         b->setMirrorVelocity(d->getOrDefault<bool>("mirrorVelocity", false));
-        if (b->mirrorVelocity() && b->wallsIntegrateDensity())
-            d->fatal("mirrorVelocity", "not with boundary type " + b->name()
-                                           + ": its wall particles follow their own continuity equation");
+        b->setNoSlip(d->getOrDefault<bool>("noSlip", false));
+        for (const char* key : {"mirrorVelocity", "noSlip"})
+            if (d->getOrDefault<bool>(key, false) && b->wallsIntegrateDensity())
+                d->fatal(key, "not with boundary type " + b->name()
+                                  + ": its wall particles follow their own continuity equation");
     }
     return b;
 }

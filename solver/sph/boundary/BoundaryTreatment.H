@@ -14,8 +14,8 @@
 
   Each treatment reads its own coefficients from the `boundary` dictionary
   in its constructor (and owns their defaults); `minWallDistance` there is
-  WallPenetrationGuard's, whatever the type, and `mirrorVelocity` (below)
-  the continuity equation's. A treatment whose wall
+  WallPenetrationGuard's, whatever the type, `mirrorVelocity` (below)
+  the continuity equation's and `noSlip` the viscous terms'. A treatment whose wall
   particles follow the continuity equation says so (wallsIntegrateDensity):
   the pair loop then sums continuity for them too (ContinuityWithWalls).
 
@@ -39,7 +39,7 @@ public:
     //- type -> constructor, one line per treatment (BoundaryTreatment.C)
     static const Table& table();
     //- The keys of `boundary` that belong to no treatment
-    static std::vector<std::string> commonKeys() { return {"type", "minWallDistance", "mirrorVelocity"}; }
+    static std::vector<std::string> commonKeys() { return {"type", "minWallDistance", "mirrorVelocity", "noSlip"}; }
     //- The treatment of `boundary` in system/sphSchemes (the default
     //  treatment if there is none), its coefficients read and checked
     static std::unique_ptr<BoundaryTreatment> New(const Dictionary& sphSchemes);
@@ -60,9 +60,16 @@ public:
     //  a treatment whose walls follow continuity themselves (dynamic)
     bool mirrorVelocity() const { return mirrorVelocity_; }
     void setMirrorVelocity(bool on) { mirrorVelocity_ = on; }
+    //- boundary { noSlip on; } (common key, default off: the paper's): the
+    //  viscous terms (artificial and laminar) see wall neighbours at the same
+    //  mirrored velocity, u_ab = 2 (u_a - u_w) (ArtificialViscosity_Monaghan1992.H);
+    //  refused with dynamic as mirrorVelocity
+    bool noSlip() const { return noSlip_; }
+    void setNoSlip(bool on) { noSlip_ = on; }
 
 private:
     bool mirrorVelocity_ = false;
+    bool noSlip_ = false;
 };
 
 } // namespace sph

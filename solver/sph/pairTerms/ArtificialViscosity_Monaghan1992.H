@@ -11,6 +11,10 @@
   with two phases). It leaves Pi_ab in the pair for the pressure gradient,
   which adds m_b Pi_ab grad_a W_ab to the momentum equation (10).
 
+  Beyond the paper, boundary { noSlip on; }: wall pairs see the wall at the
+  mirrored velocity (see pair()); the Morris et al. laminar viscosity
+  (LaminarViscosity_Morris1997.H) takes the same option.
+
   Resolved ambiguity: eta^2 = eta h^2 with eta = 0.01 (Monaghan's usual
   choice; the paper does not give it). alpha = 0 switches the term off.
 
@@ -59,16 +63,21 @@ struct ArtificialViscosity
 
     double h, eta2, alpha;
     const double* k;
+    double wallFactor;   //!< 2: no-slip walls (u_b -> 2 u_w - u_a for wall pairs), 1: the paper's
 
-    ArtificialViscosity(const SolverData& d, double hh, const Coefficients& c)
-    :   h(hh), eta2(c.eta * hh * hh), alpha(c.alpha), k(d.p.k.data())
+    ArtificialViscosity(const SolverData& d, double hh, const Coefficients& c, bool noSlipWalls = false)
+    :   h(hh), eta2(c.eta * hh * hh), alpha(c.alpha), k(d.p.k.data()), wallFactor(noSlipWalls ? 2.0 : 1.0)
     {}
 
     SPH_PAIR_INLINE void pair(const PairParticle& a, Pair& q, Local&, SharedSums&) const
     {
-        if (q.urdot < 0.0)
+        // boundary { noSlip on; } (issue 13): a wall neighbour moves at the velocity mirrored
+        // through the wall's, so u_ab = 2 (u_a - u_w) (Adami et al. 2012's no-slip wall velocity,
+        // the ghost at the mirror image); off: the wall's own velocity, the paper's
+        const double ur = q.wall ? wallFactor * q.urdot : q.urdot;
+        if (ur < 0.0)
         {
-            const double mu = h * 0.5 * (a.k + k[q.b]) * q.urdot / (q.r2 + eta2);
+            const double mu = h * 0.5 * (a.k + k[q.b]) * ur / (q.r2 + eta2);
             q.pi = -alpha * 0.5 * (a.c + q.cb) * mu / (0.5 * (a.rho + q.rb));
         }
     }

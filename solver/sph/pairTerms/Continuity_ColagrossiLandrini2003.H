@@ -22,10 +22,17 @@
   the other way would (Adami et al. 2012 use the same mirror for their
   wall; English et al. 2022's mDBC its normal part). Off (default): the
   wall's own velocity, the paper's eq. (3). Measured 2026-12-24: it raises
-  the dam break's wall pressure to the measured one, but next to a moving
-  wall (forced surge) the water piles up at the wall (gauge RMS 27-49 mm
-  against 8.4 mm without it; the normal part alone as bad): for fixed
-  walls until understood (README, issue 13).
+  the dam break's wall pressure to the measured one, but in the sloshing
+  tank (faltinsen2000's model: alpha 0.01, no density diffusion) the water
+  stands high next to the side walls (forced surge gauge RMS 27-49 mm
+  against 8.4 mm without it; the normal part alone as bad). Not the wall's
+  motion: the same tank at rest (A = 1e-6 m) shows it, the first fluid
+  column at a side wall at 1.45-1.6 x its hydrostatic pressure (time mean,
+  lower 0.2 m; 0.97-1.1 x without the mirror) with fewer particles, and the
+  gauge 0.05 m from the wall 25 mm high (6-7 mm without). Density diffusion
+  halves it (13.5 mm); a wall pressure kept >= chi, XSPH off or MLS every
+  step do not help. For fixed walls of impact cases until understood
+  (README, issue 13).
 
   Reference: A. Colagrossi, M. Landrini (2003), Numerical simulation of
   interfacial flows by smoothed particle hydrodynamics, J. Comput. Phys. 191,

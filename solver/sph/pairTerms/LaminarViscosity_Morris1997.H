@@ -61,10 +61,11 @@ struct LaminarViscosity
     const std::uint8_t* kind;
     const double* u;
     const double* v;
+    double wallFactor;   //!< 2: boundary { noSlip on; } (u_ab = 2 (u_a - u_w) for wall pairs), 1: off
 
-    LaminarViscosity(const SolverData& d, double h, const Coefficients& c)
+    LaminarViscosity(const SolverData& d, double h, const Coefficients& c, bool noSlipWalls = false)
     :   eta2(c.eta * h * h), phases(&d.phases.phases()), phase(d.p.phase.data()),
-        kind(d.p.kind.data()), u(d.un.data()), v(d.vn.data())
+        kind(d.p.kind.data()), u(d.un.data()), v(d.vn.data()), wallFactor(noSlipWalls ? 2.0 : 1.0)
     {}
 
     SPH_PAIR_INLINE Local start(const PairParticle& a) const { return {(*phases)[a.phase].nu}; }
@@ -73,6 +74,7 @@ struct LaminarViscosity
     {
         const double nub = isFluidKind(kind[q.b]) ? (*phases)[phase[q.b]].nu : l.nua;
         q.lam = q.mb * (l.nua / q.rb + nub / a.rho) * q.F * q.r2 / (q.r2 + eta2);
+        if (q.wall) q.lam *= wallFactor;   // the mirrored wall velocity (noSlip on)
         s.ax += q.lam * q.uabx;
         s.ay += q.lam * q.uaby;
         if (q.wall)

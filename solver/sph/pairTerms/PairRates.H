@@ -34,6 +34,7 @@ struct PairTermSelection
     bool wallPhaseStates = false;   //!< fluid of more than one phase (WallPhaseStatesTerm)
     bool wallContinuity = false;    //!< walls follow continuity (dynamic boundary)
     bool mirrorWallVelocity = false; //!< continuity sees walls at the mirrored velocity (boundary mirrorVelocity)
+    bool noSlipWalls = false;       //!< the viscous terms see walls at the mirrored velocity (boundary noSlip)
     bool wallLoads = false;         //!< loads on bodies or patches (WallLoads: d.nLoadSlots > 0)
     //- artificial viscosity (always), its switch if viscosity->switched()
     const ArtificialViscosity::Coefficients* viscosity = nullptr;

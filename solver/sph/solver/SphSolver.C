@@ -246,6 +246,7 @@ void SphSolver::forces()
     terms.wallPhaseStates = multiPhase_;
     terms.wallContinuity = models_.boundary->wallsIntegrateDensity();
     terms.mirrorWallVelocity = models_.boundary->mirrorVelocity();
+    terms.noSlipWalls = models_.boundary->noSlip();
     terms.laminar = laminar_ ? models_.laminar.get() : nullptr;
     terms.wallLoads = d_.nLoadSlots > 0;
     terms.viscosity = models_.viscosity.get();
