@@ -149,6 +149,12 @@ Probes::Probes(const std::string& name, const Dictionary& dict, const SolverData
 
     warnOutsideParticles(d, dict, name, locations_, given_);
 
+    addTables();
+}
+
+
+void Probes::addTables()
+{
     std::vector<std::string> header;
     for (std::size_t i = 0; i < locations_.size(); ++i)
     {

@@ -125,6 +125,8 @@ private:
     ParticleSubsetSearch fluid_, wall_;
 
     void attachToWalls(const SolverData& d, const Dictionary& dict);
+    //- One output table per field, headed by the probes' locations and kinds
+    void addTables();
     void moveWithWalls(const SolverData& d);
 };
 
