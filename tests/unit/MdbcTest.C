@@ -14,16 +14,6 @@ using namespace sph;
 namespace
 {
 
-double run(SphSolver& s, double tEnd)
-{
-    while (s.time() < tEnd - 1e-12)
-    {
-        const double dt = std::min(s.maxDeltaT(0.3), tEnd - s.time());
-        s.step(dt);
-    }
-    return s.time();
-}
-
 //- The particles in cell order with the level-n densities the ghosts weigh by (as preSolve leaves them)
 void prepare(SolverData& d)
 {
@@ -111,7 +101,7 @@ TEST(Mdbc, DryAndThinlyWettedGhosts)
 TEST(Mdbc, StillWaterStaysHydrostatic)
 {
     SphSolver s = sphtest::makeTankSolver(0.02, "mDBC");
-    run(s, 1.0);
+    sphtest::runTo(s, 1.0);
     const auto& P = s.particles();
     const double H = 0.3, ref = 1000 * 9.81 * H;
     double sum = 0, vmax = 0;

@@ -13,16 +13,6 @@ using namespace sph;
 namespace
 {
 
-double run(SphSolver& s, double tEnd)
-{
-    while (s.time() < tEnd - 1e-12)
-    {
-        const double dt = std::min(s.maxDeltaT(0.3), tEnd - s.time());
-        s.step(dt);
-    }
-    return s.time();
-}
-
 // Mean pressure of the layer-0 bottom wall particles away from the corners
 double bottomWallPressure(const SphSolver& s, double W)
 {
@@ -42,7 +32,7 @@ double maxFluidSpeed(const SphSolver& s)
     return m;
 }
 
-//- The still column of makeTankSolver (H 0.3, W 0.4) after run(s, 1.0):
+//- The still column of makeTankSolver (H 0.3, W 0.4) after sphtest::runTo(s, 1.0):
 //  the bottom wall within 2 % of rho g H (the acceptance tolerance of the
 //  hydrostatic test; after 1 s the initial acoustic transient, c0 = 25 m/s,
 //  ~40 wall reflections, has decayed) and spurious speeds below 2 % of
@@ -52,6 +42,26 @@ void expectStillHydrostatic(const SphSolver& s)
     const double H = 0.3, ref = 1000 * 9.81 * H;
     EXPECT_NEAR(bottomWallPressure(s, 0.4) / ref, 1.0, 0.02);
     EXPECT_LT(maxFluidSpeed(s), 0.02 * std::sqrt(9.81 * H));
+}
+
+//- Step s to tEnd at the CFL step: the fluid's mass and momentum then, and the sum of the
+//  leapfrog kicks dt_avg (gravity's impulse is M g times it)
+struct MomentumSum { double M, px, py, kicks; };
+MomentumSum runAndSumMomentum(SphSolver& s, double tEnd)
+{
+    double kicks = 0, dtPrev = 0;
+    while (s.time() < tEnd)
+    {
+        const double dt = s.maxDeltaT(0.3);
+        s.step(dt);
+        kicks += 0.5 * (dtPrev + dt);
+        dtPrev = dt;
+    }
+    const auto& P = s.particles();
+    MomentumSum m{0, 0, 0, kicks};
+    for (std::size_t i = 0; i < P.size(); ++i)
+        if (P.kind[i] == 0) { m.M += P.m[i]; m.px += P.m[i] * P.u[i]; m.py += P.m[i] * P.v[i]; }
+    return m;
 }
 
 } // namespace
@@ -82,7 +92,7 @@ TEST(Solver, RefusesAnUnresolvedSoundSpeed)
 TEST(Solver, StillWaterStaysHydrostaticPressureInterpolation)
 {
     SphSolver s = sphtest::makeTankSolver(0.02, "pressureInterpolation");
-    run(s, 1.0);
+    sphtest::runTo(s, 1.0);
     expectStillHydrostatic(s);
 }
 
@@ -92,7 +102,7 @@ TEST(Solver, StillWaterStaysHydrostaticWithDensityDiffusion)
     // away from rho g (H - y): same tolerances as without it
     SphSolver s = sphtest::makeTankSolver(0.02, "pressureInterpolation", 0.3, 0.4,
                                           "densityDiffusion { type MolteniColagrossi2009; }");
-    run(s, 1.0);
+    sphtest::runTo(s, 1.0);
     expectStillHydrostatic(s);
 }
 
@@ -104,7 +114,7 @@ TEST(Solver, DensityDiffusionWithoutHydrostaticCorrectionDrifts)
     // by default, and it shows the test above can fail.
     SphSolver s = sphtest::makeTankSolver(0.02, "pressureInterpolation", 0.3, 0.4,
         "densityDiffusion { type MolteniColagrossi2009; hydrostaticCorrection off; delta 0.5; }");
-    run(s, 1.0);
+    sphtest::runTo(s, 1.0);
     const double ref = 1000 * 9.81 * 0.3;
     EXPECT_GT(std::abs(bottomWallPressure(s, 0.4) / ref - 1.0), 0.005);
 }
@@ -116,7 +126,7 @@ TEST(Solver, DensityDiffusionWithoutHydrostaticCorrectionDrifts)
 TEST(Solver, StillWaterStaysHydrostaticAdami)
 {
     SphSolver s = sphtest::makeTankSolver(0.02, "Adami2012");
-    run(s, 1.0);
+    sphtest::runTo(s, 1.0);
     expectStillHydrostatic(s);
     const double ref = 1000 * 9.81 * 0.3;
     const auto& P = s.particles();
@@ -192,7 +202,7 @@ TEST(Solver, NoSlipDoublesTheWallShareOfTheViscosity)
 TEST(Solver, StillWaterStaysPutDynamicBoundary)
 {
     SphSolver s = sphtest::makeTankSolver(0.02, "dynamic");
-    run(s, 1.0);
+    sphtest::runTo(s, 1.0);
     // the dynamic boundary holds the water, no particle below the wall surface,
     // spurious speeds below 5 % of sqrt(gH) (it is the noisier treatment)
     const auto& P = s.particles();
@@ -259,18 +269,7 @@ TEST(Solver, WallImpulseIsTheFluidsMomentumChange)
             return e;
         };
         const double e0 = energy();
-        double kicks = 0, dtPrev = 0;
-        while (s.time() < 0.6)
-        {
-            const double dt = s.maxDeltaT(0.3);
-            s.step(dt);
-            kicks += 0.5 * (dtPrev + dt);
-            dtPrev = dt;
-        }
-        const auto& P = s.particles();
-        double M = 0, px = 0, py = 0;
-        for (std::size_t i = 0; i < P.size(); ++i)
-            if (P.kind[i] == 0) { M += P.m[i]; px += P.m[i] * P.u[i]; py += P.m[i] * P.v[i]; }
+        const auto [M, px, py, kicks] = runAndSumMomentum(s, 0.6);
         const double scale = M * 9.81 * kicks;
         EXPECT_NEAR(px, s.info().wallImpulse[0], 1e-9 * scale);
         EXPECT_NEAR(py, s.info().wallImpulse[1] - M * 9.81 * kicks, 1e-9 * scale);
@@ -296,18 +295,7 @@ TEST(Solver, GuardImpulseClosesTheMomentumBalance)
         s.setMotion(PrescribedMotion::fromDictionary(
             Dictionary::parse("motion { type oscillatingLinear; amplitude 0.03; period 0.3; function sin; }",
                               "motionProperties"), {"tank"}));
-        double kicks = 0, dtPrev = 0;
-        while (s.time() < 0.3)
-        {
-            const double dt = s.maxDeltaT(0.3);
-            s.step(dt);
-            kicks += 0.5 * (dtPrev + dt);
-            dtPrev = dt;
-        }
-        const auto& P = s.particles();
-        double M = 0, px = 0, py = 0;
-        for (std::size_t i = 0; i < P.size(); ++i)
-            if (P.kind[i] == 0) { M += P.m[i]; px += P.m[i] * P.u[i]; py += P.m[i] * P.v[i]; }
+        const auto [M, px, py, kicks] = runAndSumMomentum(s, 0.3);
         const double scale = M * 9.81 * kicks;
         const auto& info = s.info();
         EXPECT_GT(info.guardCorrections, 0) << bt;

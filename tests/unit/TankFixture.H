@@ -7,6 +7,7 @@
 #include "PhaseProperties.H"
 #include "SphSolver.H"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <string>
@@ -81,6 +82,17 @@ inline sph::SphSolver makeTankSolver(double dx, const std::string& bt, double H 
     StateInfo info;
     info.dx = dx; info.h = s.h; info.phaseNames = {"water"}; info.groupNames = {"tank"};
     return SphSolver(makeTank(W, H, dx, 3, rho0, B, g, H + 0.1), info, s, pp, Vector2{0.0, -g});
+}
+
+//- Step s at the CFL step (maxCo 0.3) to exactly tEnd
+inline double runTo(sph::SphSolver& s, double tEnd)
+{
+    while (s.time() < tEnd - 1e-12)
+    {
+        const double dt = std::min(s.maxDeltaT(0.3), tEnd - s.time());
+        s.step(dt);
+    }
+    return s.time();
 }
 
 } // namespace sphtest
