@@ -10,7 +10,10 @@ set -euo pipefail
 work=$(mktemp -d); trap 'rm -rf "$work"' EXIT
 c="$work/case"
 prepareCase damBreak/zhou1999 "$c"
-variant "$c" sphSchemes "particleSpacing 0.04;"
+# the paper's wall (eq. 15), as the tolerances above were measured with it; the tutorial's own
+# wall (mDBC + mirrorVelocity) is tested at dx 0.02 by zhou1999WallPressure.sh (at dx 0.04 it
+# reads H1 0.121 H, H2 0.082 H: the coarse flow's 3-5 particles and the wall's support)
+variant "$c" sphSchemes "particleSpacing 0.04; boundary { type pressureInterpolation; mirrorVelocity off; }"
 variant "$c" controlDict "endTime 1.484;"
 runCase "$c"
 

@@ -9,7 +9,8 @@ Errors written to postProcessing/validation.dat:
   p1PeakRatio              first impact peak (t* 2.4-3.6) / measured peak 0.684 rho g H
                            (the SPH signal averaged over the 90 mm sensor face and
                            low-passed by the paper's Chebyshev filter first)
-  pMeanRatio               mean wall pressure over t* 3-5.5 / measured mean there
+  pMeanRatio               time-mean wall pressure over t* 3-5.5 (every sample) / the mean
+                           of the measured points there
   p2PeakRatio              second peak (t* 5.5-6.5, the plunging jet's return) / the
                            measured peak there (filtered as p1PeakRatio)
   ...MLS                   the same three read by the wallPressureMLS sensor: the same
@@ -90,8 +91,12 @@ def sensor(name):
     p1 = float(ps[sel].max() / 0.684) if sel.any() else nan
     sel2 = (tp >= 5.5) & (tp <= 6.5)
     p2 = float(ps[sel2].max() / EP2) if sel2.any() and tp.max() >= 6.5 else nan
+    # the time mean of every sample over the window (uniform sampling), against the mean of the
+    # measured points there; before 2026-12-24 the raw record was read at the ~60 measured times
+    # only, which took the impact's +-2 rho g H ringing as a random +-0.1-0.3 (issue 13)
     selm = (ept >= 3.0) & (ept <= min(5.5, tp.max()))
-    pm = float(np.mean(np.interp(ept[selm], tp, p)) / np.mean(ep[selm] / (RHO * G * H))) if selm.any() else nan
+    selw = (tp >= 3.0) & (tp <= min(5.5, tp.max()))
+    pm = float(np.mean(p[selw]) / np.mean(ep[selm] / (RHO * G * H))) if selm.any() and selw.any() else nan
     return {"t": tp, "p": p, "ps": ps, "label": label, "p1": p1, "pm": pm, "p2": p2}
 
 

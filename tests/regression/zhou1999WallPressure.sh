@@ -1,0 +1,45 @@
+#!/bin/bash
+# Regression: the wall pressure of the tutorial's wall (tutorials/damBreak/zhou1999, ./Allrun:
+# dx = 0.02, to t sqrt(g/H) = 8, mDBC + mirrorVelocity since 2026-12-24) against Zhou et al.
+# (1999)'s sensor on the right wall, run in a copy of the tree with this build's binaries.
+# Asserted (postProcessing/validation.dat), with the spread of three runs that differ only in
+# their write interval (0.05 / 0.011 / 0.013 s, README "Accuracy", issue 13) as the measure:
+# - time-mean pressure over t* 3-5.5 within 0.85-1.25 x the measured mean (measured 0.95 /
+#   1.04 / 1.13; the paper's pressureInterpolation wall reads 0.48-0.51, which fails);
+# - filtered first impact peak within 0.7-1.6 x the measured 0.684 rho g H (1.03 / 1.13 / 1.40;
+#   pressureInterpolation 0.31-0.37 fails), the second peak (t* 5.5-6.5) within 0.5-1.5 x the
+#   measured 0.86 rho g H (0.88 / 0.69 / 1.24; pressureInterpolation 0.41-0.43 fails);
+# - the wall-penetration guard's corrections below 5e-4 of the fluid particles per step
+#   (measured 2.7 / 2.8 / 1.4e-4; pressureInterpolation 1.8-2.3e-3 fails);
+# - the gauges within the paper's windows: H1 RMS below 0.15 H (0.131 / 0.039 / 0.024: the
+#   first run's plunging jet crosses H1 earlier), H2 below 0.06 H (0.051 / 0.047 / 0.045).
+# - Allclean leaves the tutorial as it was.
+# About 50 s on one thread.
+set -euo pipefail
+. "$2/tests/lib/regressionFunctions"
+work=$(mktemp -d); trap 'rm -rf "$work"' EXIT
+runTutorial damBreak/zhou1999 "$work" ""
+
+"$PY" - "$TUTORIAL/postProcessing/validation.dat" <<'PYEOF'
+import sys
+keys, vals = [l.split() for l in open(sys.argv[1]) if l.strip()][-2:]
+v = dict(zip(keys[1:], vals))
+f = lambda k: float(v[k])
+print(f"dx {v['dx']}: mean wall pressure {f('pMeanRatio'):.3f} x measured, first peak {f('p1PeakRatio'):.3f} x, "
+      f"second peak {f('p2PeakRatio'):.3f} x (MLS sensor {f('pMeanRatioMLS'):.3f}, {f('p1PeakRatioMLS'):.3f}, "
+      f"{f('p2PeakRatioMLS'):.3f}); guard {f('guardShare'):.2e} of the fluid per step; H1 {f('h1RmsError'):.4f} H, "
+      f"H2 {f('h2RmsError'):.4f} H (to t* = 8: {f('h1RmsErrorTo8'):.3f}, {f('h2RmsErrorTo8'):.3f})")
+ok = True
+def check(cond, what):
+    global ok
+    if not cond:
+        print("FAIL: " + what); ok = False
+check(0.85 <= f("pMeanRatio") <= 1.25, "mean wall pressure outside 0.85-1.25 x the measured")
+check(0.7 <= f("p1PeakRatio") <= 1.6, "first impact peak outside 0.7-1.6 x the measured")
+check(0.5 <= f("p2PeakRatio") <= 1.5, "second peak outside 0.5-1.5 x the measured")
+check(f("guardShare") < 5e-4, "the guard corrects more than 5e-4 of the fluid particles per step")
+check(f("h1RmsError") < 0.15 and f("h2RmsError") < 0.06, "gauge RMS error above 0.15 H (H1) or 0.06 H (H2)")
+print("PASS" if ok else "FAIL")
+sys.exit(0 if ok else 1)
+PYEOF
+checkAllclean
