@@ -172,7 +172,8 @@ void logSetup(const SphSolver& solver)
     Info << "Particles: " << d.nFluid << " fluid, " << d.nWall << " wall/body\n"
          << "Schemes:   kernel " << d.schemes.kernel.name()
          << ", dx " << d.schemes.dx << ", h " << d.schemes.h
-         << ", boundary " << m.boundary->name()
+         << ", boundary " << m.boundary->name() << (m.boundary->mirrorVelocity() ? " (mirrorVelocity)" : "")
+         << (m.boundary->noSlip() ? " (noSlip)" : "")
          << ", alpha " << m.viscosity->alpha << (m.viscosity->useSwitch ? " (switch)" : " (constant)")
          << ", XSPH " << m.xsph.epsilon
          << ", density diffusion " << (m.diffusion ? DensityDiffusion::Coefficients::typeName : "none")
