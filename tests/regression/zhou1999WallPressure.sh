@@ -27,7 +27,7 @@ v = dict(zip(keys[1:], vals))
 f = lambda k: float(v[k])
 print(f"dx {v['dx']}: mean wall pressure {f('pMeanRatio'):.3f} x measured, first peak {f('p1PeakRatio'):.3f} x, "
       f"second peak {f('p2PeakRatio'):.3f} x (MLS sensor {f('pMeanRatioMLS'):.3f}, {f('p1PeakRatioMLS'):.3f}, "
-      f"{f('p2PeakRatioMLS'):.3f}); guard {f('guardShare'):.2e} of the fluid per step; H1 {f('h1RmsError'):.4f} H, "
+      f"{f('p2PeakRatioMLS'):.3f}); impact impulse {f('impactImpulseRatio'):.3f} x; guard {f('guardShare'):.2e} of the fluid per step; H1 {f('h1RmsError'):.4f} H, "
       f"H2 {f('h2RmsError'):.4f} H (to t* = 8: {f('h1RmsErrorTo8'):.3f}, {f('h2RmsErrorTo8'):.3f})")
 ok = True
 def check(cond, what):

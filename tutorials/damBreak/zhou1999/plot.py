@@ -13,7 +13,10 @@ Errors written to postProcessing/validation.dat:
                            of the measured points there
   p2PeakRatio              second peak (t* 5.5-6.5, the plunging jet's return) / the
                            measured peak there (filtered as p1PeakRatio)
-  ...MLS                   the same three read by the wallPressureMLS sensor: the same
+  impactImpulseRatio       the integral of the raw sensor-face average over t* 2.5-3.5 (the
+                           impact) / the measured one there: unlike the filtered peak, blind
+                           to how the zero-phase filter spreads the impact's ringing
+  ...MLS                   the same four read by the wallPressureMLS sensor: the same
                            face from the fluid alone by a first-order MLS fit (the one
                            sensor on which wall treatments compare; issue 13)
   h1RmsErrorTo8, h2RmsErrorTo8
@@ -97,7 +100,14 @@ def sensor(name):
     selm = (ept >= 3.0) & (ept <= min(5.5, tp.max()))
     selw = (tp >= 3.0) & (tp <= min(5.5, tp.max()))
     pm = float(np.mean(p[selw]) / np.mean(ep[selm] / (RHO * G * H))) if selm.any() and selw.any() else nan
-    return {"t": tp, "p": p, "ps": ps, "label": label, "p1": p1, "pm": pm, "p2": p2}
+    # the impact's impulse: the integral of the raw record over t* 2.5-3.5 (the rise, the peak
+    # and the start of the run-up) against the measured points' there (trapezoids on both); it
+    # does not depend on how the filter treats the impact's ringing, which the filtered peak does
+    seli = (tp >= 2.5) & (tp <= 3.5)
+    sele = (ept >= 2.5) & (ept <= 3.5)
+    pi_ = (float(np.trapz(p[seli], tp[seli]) / np.trapz(ep[sele] / (RHO * G * H), ept[sele]))
+           if seli.sum() > 1 and sele.sum() > 1 and tp.max() >= 3.5 else nan)
+    return {"t": tp, "p": p, "ps": ps, "label": label, "p1": p1, "pm": pm, "p2": p2, "pi": pi_}
 
 
 wall = sensor("wallPressure")
@@ -147,6 +157,6 @@ path = sphtools.write_validation(".", {
     "wallTime": run["wallTime"], "particleStepsPerSecond": run["particleStepsPerSecond"],
     "threads": run["threads"], "guardShare": run["guardShare"], "h1RmsError": h1_rms, "h2RmsError": h2_rms, "p1PeakRatio": p1_ratio, "pMeanRatio": pm_ratio,
     "tStarMax": float(ts.max()), "p2PeakRatio": wall["p2"], "p1PeakRatioMLS": mls["p1"], "pMeanRatioMLS": mls["pm"],
-    "p2PeakRatioMLS": mls["p2"], "h1RmsErrorTo8": h1_rms8, "h2RmsErrorTo8": h2_rms8,
+    "p2PeakRatioMLS": mls["p2"], "impactImpulseRatio": wall["pi"], "impactImpulseRatioMLS": mls["pi"], "h1RmsErrorTo8": h1_rms8, "h2RmsErrorTo8": h2_rms8,
 })
 print("wrote zhou1999Gauges.png, zhou1999Snapshots.png and", path)
