@@ -1,6 +1,7 @@
 #include "ModifiedDynamicBoundary_English2022.H"
 
 #include "Kernels.H"
+#include "Log.H"
 
 #include <Eigen/Dense>
 #include <algorithm>
@@ -29,6 +30,13 @@ ModifiedDynamicBoundary_English2022::ModifiedDynamicBoundary_English2022(const D
 
 void ModifiedDynamicBoundary_English2022::init(SolverData& d)
 {
+    // measured 2026-12-24: damBreak/zhou1999TwoPhase (dx 0.04, Riemann interface, physical
+    // air) diverged at the impact with mDBC, with and without mirrorVelocity (an air particle
+    // driven to negative density; a water particle at 0.49 rho0), where pressureInterpolation runs
+    if (d.phases.size() > 1)
+        warning("boundary type mDBC is not validated with more than one phase: on the two-phase dam "
+                "break (damBreak/zhou1999TwoPhase) it diverged at the impact; pressureInterpolation "
+                "(perPhase on) is the tested two-phase wall");
     const auto& P = d.p;
     wallIds_.clear();
     for (std::size_t i = 0; i < P.size(); ++i)

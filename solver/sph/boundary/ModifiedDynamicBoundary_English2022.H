@@ -64,6 +64,11 @@
     that falls inside another part of a solid (a thin body) finds little or
     no fluid and takes the fall-backs.
 
+  Two phases: not validated. On damBreak/zhou1999TwoPhase (dx 0.04, the
+  Riemann interface, physical air) it diverged at the impact with and
+  without mirrorVelocity (2026-12-24), so init() warns for a case of more
+  than one phase.
+
   Reference: A. English, J.M. Dominguez, R. Vacondio, A.J.C. Crespo, P.K.
   Stansby, S.J. Lind, L. Chiapponi, M. Gomez-Gesteira (2022), Modified
   dynamic boundary conditions (mDBC) for general-purpose smoothed particle
