@@ -215,16 +215,10 @@ class Progress
     Clock::time_point lastReport_, lastWriteWall_;
     std::int64_t lastWriteStep_, lastWriteGuard_;
 
-    static double fluidCount(const SphSolver& s)
-    {
-        const auto& P = s.particles();
-        return static_cast<double>(std::count(P.kind.begin(), P.kind.end(), std::uint8_t{0}));
-    }
-
 public:
     Progress(const SphSolver& s, double endTime)
     :   solver_(s), endTime_(endTime), t0_(s.time()), n_(static_cast<double>(s.particles().size())),
-        nFluid_(fluidCount(s)), step0_(s.timeIndex()), guard0_(s.info().guardCorrections),
+        nFluid_(static_cast<double>(s.data().nFluid)), step0_(s.timeIndex()), guard0_(s.info().guardCorrections),
         tty_(isatty(fileno(stderr))), wall0_(Clock::now()),
         lastReport_(wall0_), lastWriteWall_(wall0_), lastWriteStep_(step0_), lastWriteGuard_(guard0_)
     {}

@@ -5,8 +5,19 @@
 #include "ModifiedDynamicBoundary_English2022.H"
 #include "PressureInterpolationBoundary_Gong2016.H"
 
+#include <algorithm>
+
 namespace sph
 {
+
+std::vector<std::int64_t> BoundaryTreatment::wallParticleIds(const ParticleSet& P)
+{
+    std::vector<std::int64_t> ids;
+    for (std::size_t i = 0; i < P.size(); ++i)
+        if (!P.isFluid(i)) ids.push_back(P.id[i]);
+    std::sort(ids.begin(), ids.end());
+    return ids;
+}
 
 const BoundaryTreatment::Table& BoundaryTreatment::table()
 {

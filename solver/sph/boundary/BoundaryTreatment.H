@@ -26,8 +26,10 @@
 #include "SelectionTable.H"
 #include "SolverData.H"
 
+#include <cstdint>
 #include <memory>
 #include <string>
+#include <vector>
 
 namespace sph
 {
@@ -66,6 +68,11 @@ public:
     //  refused with dynamic as mirrorVelocity
     bool noSlip() const { return noSlip_; }
     void setNoSlip(bool on) { noSlip_ = on; }
+
+protected:
+    //- The ids of every wall and body particle, sorted (treatments that visit
+    //  them all in updateWalls keep these: ids survive the cell sort)
+    static std::vector<std::int64_t> wallParticleIds(const ParticleSet& P);
 
 private:
     bool mirrorVelocity_ = false;

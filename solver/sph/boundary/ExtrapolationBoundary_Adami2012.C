@@ -2,7 +2,6 @@
 
 #include "Kernels.H"
 
-#include <algorithm>
 #include <cmath>
 
 namespace sph
@@ -10,11 +9,7 @@ namespace sph
 
 void ExtrapolationBoundary_Adami2012::init(SolverData& d)
 {
-    const auto& P = d.p;
-    wallIds_.clear();
-    for (std::size_t i = 0; i < P.size(); ++i)
-        if (!P.isFluid(i)) wallIds_.push_back(P.id[i]);
-    std::sort(wallIds_.begin(), wallIds_.end());
+    wallIds_ = wallParticleIds(d.p);
 }
 
 void ExtrapolationBoundary_Adami2012::updateWalls(SolverData& d)

@@ -37,11 +37,7 @@ void ModifiedDynamicBoundary_English2022::init(SolverData& d)
         warning("boundary type mDBC is not validated with more than one phase: on the two-phase dam "
                 "break (damBreak/zhou1999TwoPhase) it diverged at the impact; pressureInterpolation "
                 "(perPhase on) is the tested two-phase wall");
-    const auto& P = d.p;
-    wallIds_.clear();
-    for (std::size_t i = 0; i < P.size(); ++i)
-        if (!P.isFluid(i)) wallIds_.push_back(P.id[i]);
-    std::sort(wallIds_.begin(), wallIds_.end());
+    wallIds_ = wallParticleIds(d.p);
 }
 
 template<class Kernel>
