@@ -284,10 +284,9 @@ void Probes::sample(const SolverData& d)
                 const auto ph = static_cast<std::size_t>(p.phase[i]);
                 if (ph < nPhases) alpha[ph] += w;
             });
-            double swp = sw, spw = sp;
             if (mls_ && sw > 0.0) mlsValues(p, fluid_, kernel, xa, ya, sp, srho, su, sv, sw);
-            if (mls_) swp = sw, spw = sp;
-            else if (isWallProbe(a) && sw > 0.0)
+            double swp = sw, spw = sp;
+            if (!mls_ && isWallProbe(a) && sw > 0.0)   // MLS: the fluid alone
                 wall_.forEachWithin(xa, ya, [&](std::size_t k, double r) {
                     const double w = kernel.W(r) * wall_.volume()[k];
                     swp += w;
