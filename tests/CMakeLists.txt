@@ -7,7 +7,7 @@ include(GoogleTest)
 
 file(GLOB SPH_UNIT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.C)
 add_executable(unitTests ${SPH_UNIT_SOURCES})
-target_link_libraries(unitTests PRIVATE sph::geometry sph::signal sph::sph sph::io sph::core GTest::gtest GTest::gtest_main)
+target_link_libraries(unitTests PRIVATE sph::geometry sph::signal sph::parallel sph::sph sph::io sph::core GTest::gtest GTest::gtest_main)
 target_compile_definitions(unitTests PRIVATE SPH_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
                                              SPH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 sph_target_defaults(unitTests)

@@ -157,6 +157,12 @@ struct StateInfo
     //  soundSpeed { type fromDepth; } (PhaseProperties.H), so that every later
     //  run of the case, restarts included, uses the same c0
     double liquidDepth = 0.0;
+    //- A processor's part of a decomposed case (processorN/<time>/particles.h5,
+    //  decomposeParticles, solver/parallel/Decomposition.H): its index (-1: not
+    //  decomposed) and every processor's subdomain, four numbers each (xmin ymin
+    //  xmax ymax; the outer ones +-inf), in processor order
+    int processor = -1;
+    std::vector<double> subdomains;
 };
 
 } // namespace sph

@@ -182,8 +182,10 @@ void writeDataset(const std::filesystem::path& file, hid_t group, const char* na
 {
     const hsize_t n = a.size();
     H5Id space(H5Screate_simple(1, &n, nullptr), H5Sclose);
-    H5Id ds(H5Dcreate2(group, name, H5Types<T>::file(), space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
-            H5Dclose);
+    // no modification times in the object headers: the same state gives the same bytes
+    H5Id dcpl(H5Pcreate(H5P_DATASET_CREATE), H5Pclose);
+    if (!dcpl.valid() || H5Pset_obj_track_times(dcpl, false) < 0) fail(file, "cannot set up a dataset");
+    H5Id ds(H5Dcreate2(group, name, H5Types<T>::file(), space, H5P_DEFAULT, dcpl, H5P_DEFAULT), H5Dclose);
     if (!ds.valid() || (n > 0 && H5Dwrite(ds, H5Types<T>::mem(), H5S_ALL, H5S_ALL, H5P_DEFAULT, a.data()) < 0))
         fail(file, std::string("cannot write dataset /particles/") + name);
 }
@@ -235,6 +237,12 @@ std::vector<unsigned char> fileImage(const std::filesystem::path& file, const Pa
     writeScalarAttr(file, f, "guardImpulseY", info.guardImpulse[1]);
     writeScalarAttr(file, f, "guardCorrections", info.guardCorrections);
     writeScalarAttr(file, f, "liquidDepth", info.liquidDepth);
+    if (info.processor >= 0)
+    {
+        writeScalarAttr(file, f, "processor", static_cast<std::int64_t>(info.processor));
+        writeScalarAttr(file, f, "nProcessors", static_cast<std::int64_t>(info.subdomains.size() / 4));
+        writeDoubleArrayAttr(file, f, "subdomains", info.subdomains);
+    }
     if (!info.bodies.empty())
     {
         // bodyNames + bodyStates: 9 numbers per body (x y theta u v omega ax ay alpha)
@@ -250,7 +258,9 @@ std::vector<unsigned char> fileImage(const std::filesystem::path& file, const Pa
     }
 
     {
-        H5Id g(H5Gcreate2(f, "particles", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose);
+        H5Id gcpl(H5Pcreate(H5P_GROUP_CREATE), H5Pclose);
+        if (!gcpl.valid() || H5Pset_obj_track_times(gcpl, false) < 0) fail(file, "cannot set up group /particles");
+        H5Id g(H5Gcreate2(f, "particles", H5P_DEFAULT, gcpl, H5P_DEFAULT), H5Gclose);
         if (!g.valid()) fail(file, "cannot create group /particles");
         p.forEachReal([&](const char* name, const auto& a) { writeDataset(file, g, name, a); });
         p.forEachInt([&](const char* name, const auto& a) { writeDataset(file, g, name, a); });
@@ -409,6 +419,19 @@ static StateInfo readInfo(const std::filesystem::path& file, hid_t f)
         if (in.guardCorrections < 0) fail(file, "attribute 'guardCorrections' is negative");
     }
     in.liquidDepth = optional("liquidDepth");
+    if (H5Aexists(f, "processor") > 0)
+    {
+        const auto proc = readScalarAttr<std::int64_t>(file, f, "processor");
+        const auto nProc = readScalarAttr<std::int64_t>(file, f, "nProcessors");
+        in.subdomains = readDoubleArrayAttr(file, f, "subdomains");
+        if (nProc < 1 || proc < 0 || proc >= nProc)
+            fail(file, "attribute 'processor' is " + std::to_string(proc) + " of 'nProcessors' "
+                       + std::to_string(nProc) + " (0 <= processor < nProcessors)");
+        if (in.subdomains.size() != 4 * static_cast<std::size_t>(nProc))
+            fail(file, "attribute 'subdomains' has " + std::to_string(in.subdomains.size()) + " values for "
+                       + std::to_string(nProc) + " processors (4 per processor: xmin ymin xmax ymax)");
+        in.processor = static_cast<int>(proc);
+    }
     if (H5Aexists(f, "bodyNames") > 0)
     {
         const auto names = readStringsAttr(file, f, "bodyNames");

@@ -32,6 +32,16 @@
         bodyNames    string[]  the rigid bodies (optional: none)
         bodyStates   float64[] 9 per body, in bodyNames' order: x y [m] theta [rad]
                                u v [m/s] omega [rad/s] ax ay [m/s^2] alpha [rad/s^2]
+        processor    int64     a decomposed case's processor file only
+                               (processorN/<time>/particles.h5): N
+        nProcessors  int64     and the number of processors
+        subdomains   float64[] 4 per processor, in processor order: xmin ymin
+                               xmax ymax [m] of the box it owns (the outer
+                               boxes reach +-inf); a particle at (x, y) belongs
+                               to the box with xmin <= x < xmax, ymin <= y < ymax.
+                               In a processor file wallWork, the impulses and
+                               guardCorrections are that processor's share
+                               (reconstructParticles sums them).
     /particles                 group, one 1-D dataset of length N per field
                                (see ParticleSet.H for their meaning):
         x y u v rho p ax ay drho k m nx ny wx wy float64 (k optional: missing = 1)
@@ -46,7 +56,9 @@
       f = h5py.File("0/particles.h5"); x = f["particles/x"][:]
       names = list(f.attrs["phaseNames"])
 
-  Datasets are stored contiguous and uncompressed (fast, bitwise exact).
+  Datasets are stored contiguous and uncompressed (fast, bitwise exact),
+  without modification times: the same state gives the same bytes (cmp
+  compares two runs' files).
   Writing is atomic: HDF5 builds the file in memory, the bytes go to
   "<file>.tmp", are fsync'ed and renamed over <file> (AtomicFile.H), so a
   killed run or a power cut never leaves a torn state file, and a full disk

@@ -1,7 +1,8 @@
 // The layering of solver/: a file may include only headers of its own folder
 // or of a lower level (README, "Layout"):
 //
-//   core <- io <- sph base (kernels, phases, schemes) <- fields (particle
+//   core <- io <- sph base (kernels, phases, schemes; parallel: the
+//   decomposition of states over processors) <- fields (particle
 //   data, cell list) <- models (boundary, pairTerms, reinit, motion, timeStep)
 //   <- functionObjects <- stepper (sph/solver) <- applications' libraries
 //   (geometry, signal) <- applications (twoPhaseSph, utilities)
@@ -35,6 +36,7 @@ int levelOf(const std::string& folder)
         {"solver/core", 0},
         {"solver/io", 1},
         {"solver/sph/kernels", 2}, {"solver/sph/phases", 2}, {"solver/sph/schemes", 2},
+        {"solver/parallel", 2},
         {"solver/sph/fields", 3},
         {"solver/sph/boundary", 4}, {"solver/sph/pairTerms", 4}, {"solver/sph/reinit", 4},
         {"solver/sph/motion", 4}, {"solver/sph/timeStep", 4},

@@ -1,0 +1,7 @@
+# sph::parallel: the decomposition of a case over processors (MPI ranks)
+file(GLOB SPH_PARALLEL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.C)
+add_library(sph_parallel ${SPH_PARALLEL_SOURCES})
+add_library(sph::parallel ALIAS sph_parallel)
+target_include_directories(sph_parallel PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(sph_parallel PUBLIC sph::io sph::core)
+sph_target_defaults(sph_parallel)
