@@ -59,6 +59,18 @@ else()
   message(STATUS "twoPhaseSph: VTK ${VTK_VERSION} (libvtk9-dev): ${VTK_DIR}")
 endif()
 find_package(Gmsh REQUIRED)
+# MPI for the solver's -parallel (issue 16): auto (where found), on (required), off
+set(SPH_MPI "auto" CACHE STRING "Build with MPI for twoPhaseSph -parallel: auto, on or off")
+set_property(CACHE SPH_MPI PROPERTY STRINGS auto on off)
+set(SPH_HAVE_MPI OFF)
+if(SPH_MPI STREQUAL "on")
+  find_package(MPI REQUIRED COMPONENTS CXX)
+  set(SPH_HAVE_MPI ON)
+elseif(SPH_MPI STREQUAL "auto")
+  find_package(MPI QUIET COMPONENTS CXX)
+  set(SPH_HAVE_MPI ${MPI_CXX_FOUND})
+endif()
+message(STATUS "twoPhaseSph: MPI for -parallel: ${SPH_HAVE_MPI}")
 
 include(SphWarnings)
 

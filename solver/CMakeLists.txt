@@ -4,8 +4,8 @@
 # processors (decomposeParticles, reconstructParticles).
 add_subdirectory(core)
 add_subdirectory(io)
-add_subdirectory(sph)
 add_subdirectory(parallel)
+add_subdirectory(sph)
 add_subdirectory(geometry)
 add_subdirectory(signal)
 add_subdirectory(twoPhaseSph)

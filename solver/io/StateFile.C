@@ -537,6 +537,9 @@ void validateState(const std::filesystem::path& file, const ParticleSet& p, cons
         if (p.phase[i] < 0 || static_cast<std::size_t>(p.phase[i]) >= std::max<std::size_t>(nPhases, 1))
             fail(file, "dataset /particles/phase: " + at + " has phase " + std::to_string(p.phase[i])
                        + ", but the attribute 'phaseNames' lists " + std::to_string(nPhases) + " phase(s)");
+        if (p.layer[i] < -1)
+            fail(file, "dataset /particles/layer: " + at + " has layer " + std::to_string(p.layer[i])
+                       + " (-1 for fluid, 0, 1, ... for wall layers; below -1 a parallel run's halo copy, never saved)");
     }
 }
 

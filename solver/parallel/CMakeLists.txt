@@ -1,7 +1,12 @@
-# sph::parallel: the decomposition of a case over processors (MPI ranks)
+# sph::parallel: the decomposition of a case over processors (MPI ranks) and the
+# communicator (MPI where found: SPH_MPI auto | on | off)
 file(GLOB SPH_PARALLEL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.C)
 add_library(sph_parallel ${SPH_PARALLEL_SOURCES})
 add_library(sph::parallel ALIAS sph_parallel)
 target_include_directories(sph_parallel PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(sph_parallel PUBLIC sph::io sph::core)
+if(SPH_HAVE_MPI)
+  target_link_libraries(sph_parallel PRIVATE MPI::MPI_CXX)
+  target_compile_definitions(sph_parallel PRIVATE SPH_HAVE_MPI=1)
+endif()
 sph_target_defaults(sph_parallel)

@@ -1,6 +1,7 @@
 #include "DecomposedState.H"
 
 #include "Error.H"
+#include "ParticleBuffer.H"
 
 #include <algorithm>
 #include <cmath>
@@ -57,25 +58,6 @@ void sortById(ParticleSet& p)
 
 namespace
 {
-//- Copy the particles idx of `from` (in that order)
-ParticleSet subset(const ParticleSet& from, const std::vector<std::size_t>& idx)
-{
-    ParticleSet s;
-    s.resize(idx.size());
-    from.forEachReal([&](const char* n, const auto& a) {
-        s.forEachReal([&](const char* sn, auto& b) {
-            if (std::string(n) == sn) for (std::size_t i = 0; i < idx.size(); ++i) b[i] = a[idx[i]];
-        });
-    });
-    from.forEachInt([&](const char* n, const auto& a) {
-        s.forEachInt([&](const char* sn, auto& b) {
-            if (std::string(n) == sn)
-                for (std::size_t i = 0; i < idx.size(); ++i) b[i] = static_cast<std::decay_t<decltype(b[0])>>(a[idx[i]]);
-        });
-    });
-    return s;
-}
-
 bool sameBodies(const std::vector<BodyRestart>& a, const std::vector<BodyRestart>& b)
 {
     if (a.size() != b.size()) return false;
@@ -105,7 +87,7 @@ std::vector<ProcessorState> decomposeState(const ParticleSet& all, const StateIn
     const std::vector<double> flat = dec.flat();
     for (std::size_t n = 0; n < dec.size(); ++n)
     {
-        parts[n].particles = subset(all, members[n]);
+        parts[n].particles = selectParticles(all, members[n]);
         StateInfo& in = parts[n].info;
         in = info;
         in.processor = static_cast<int>(n);

@@ -1,10 +1,12 @@
 #include "CaseRunner.H"
 
 #include "ControlDict.H"
+#include "DecomposedState.H"
 #include "DidYouMean.H"
 #include "FunctionObject.H"
 #include "PhaseProperties.H"
 #include "Log.H"
+#include "ParallelRun.H"
 #include "SphSolver.H"
 #include "StateFile.H"
 #include "TimeControl.H"
@@ -63,14 +65,20 @@ public:
         stamp_ = std::filesystem::last_write_time(caseDir / "system" / "controlDict", ec);
     }
 
-    void update(ControlDict& ctrl, TimeControl& time, double t, std::int64_t step)
+    //- comm: a parallel run's ranks re-read together when rank 0 sees the change
+    void update(ControlDict& ctrl, TimeControl& time, double t, std::int64_t step, const Communicator& comm)
     {
         if (!ctrl.runTimeModifiable || (lastCheck_ >= 0 && step - lastCheck_ < 10)) return;
         lastCheck_ = step;
-        std::error_code ec;
-        const auto now = std::filesystem::last_write_time(case_ / "system" / "controlDict", ec);
-        if (ec || now == stamp_) return;
-        stamp_ = now;
+        bool changed = false;
+        if (comm.master())
+        {
+            std::error_code ec;
+            const auto now = std::filesystem::last_write_time(case_ / "system" / "controlDict", ec);
+            changed = !ec && now != stamp_;
+            if (changed) stamp_ = now;
+        }
+        if (!comm.anyAll(changed)) return;
         try
         {
             ControlDict next = ControlDict::read(case_);
@@ -93,24 +101,36 @@ class Writer
 {
     std::filesystem::path case_;
     const ControlDict& ctrl_;
+    const Communicator& comm_;
+    StateGather& gather_;
     VtkSeriesWriter fluidVtk_, wallVtk_;
     std::vector<std::size_t> fluidIdx_, wallIdx_;
     std::vector<std::string> written_;
     std::int64_t lastStep_ = -1;   //!< the step last written (a stop right after a write writes nothing)
 
 public:
-    Writer(const std::filesystem::path& caseDir, const ControlDict& c)
-    :   case_(caseDir), ctrl_(c),
+    //- A parallel run: each rank writes its processor directory, rank 0 the VTK files
+    //  of the whole state (gather)
+    Writer(const std::filesystem::path& caseDir, const ControlDict& c, const Communicator& comm, StateGather& gather)
+    :   case_(caseDir), ctrl_(c), comm_(comm), gather_(gather),
         fluidVtk_(caseDir / "VTK", "fluid"), wallVtk_(caseDir / "VTK", "walls")
     {}
 
     void writeVtk(const SphSolver& s)
     {
-        const auto& P = s.particles();
+        const SolverData& w = gather_.gather(s);   // the solver's own data when serial
+        if (!comm_.master()) return;
+        const auto& P = w.p;
         fluidIdx_.clear(); wallIdx_.clear();
         for (std::size_t i = 0; i < P.size(); ++i) (P.isFluid(i) ? fluidIdx_ : wallIdx_).push_back(i);
         fluidVtk_.write(s.time(), s.timeIndex(), P, fluidIdx_);
         if (!wallIdx_.empty()) wallVtk_.write(s.time(), s.timeIndex(), P, wallIdx_);
+    }
+
+    //- Where this process writes its time directories: the case or its processor directory
+    std::filesystem::path root() const
+    {
+        return comm_.parallel() ? processorDir(case_, static_cast<std::size_t>(comm_.rank())) : case_;
     }
 
     void write(const SphSolver& s, bool isStart)
@@ -120,23 +140,25 @@ public:
         lastStep_ = s.timeIndex();
         if (!isStart)
         {
-            const bool created = std::filesystem::create_directories(case_ / tn);
+            const auto dir = root() / tn;
+            const bool created = std::filesystem::create_directories(dir);
             try
             {
-                writeState(case_ / tn / "particles.h5", s.particles(), s.info());
+                if (comm_.parallel()) writeProcessorState(dir / "particles.h5", s);
+                else writeState(dir / "particles.h5", s.particles(), s.info());
             }
             catch (...)
             {
                 // a failed write (disk full) leaves no empty time directory for
                 // latestTime to pick up
                 std::error_code ec;
-                if (created) std::filesystem::remove(case_ / tn, ec);
+                if (created) std::filesystem::remove(dir, ec);
                 throw;
             }
             written_.push_back(tn);
             if (ctrl_.purgeWrite > 0 && static_cast<int>(written_.size()) > ctrl_.purgeWrite)
             {
-                std::filesystem::remove_all(case_ / written_.front());
+                std::filesystem::remove_all(root() / written_.front());
                 written_.erase(written_.begin());
             }
         }
@@ -164,12 +186,17 @@ std::filesystem::path startDirectory(const std::filesystem::path& caseDir, const
     return startDir;
 }
 
-//- The case's set-up, as the log's header
-void logSetup(const SphSolver& solver)
+//- The case's set-up, as the log's header (nFluid: every rank's)
+void logSetup(const SphSolver& solver, std::size_t nFluid)
 {
     const auto& d = solver.data();
     const SphModels& m = solver.models();
-    Info << "Particles: " << d.nFluid << " fluid, " << d.nWall << " wall/body\n"
+    Info << "Particles: " << nFluid << " fluid, " << d.nWall << " wall/body\n";
+    if (const Decomposition* dec = solver.decomposition())
+        Info << "Parallel:  " << dec->size() << " processes (processor directories), halo depth "
+             << solver.haloDepth() << " m, this process " << d.nFluid << " fluid and "
+             << d.p.size() - d.nFluid - d.nWall << " halo particles\n";
+    Info
          << "Schemes:   kernel " << d.schemes.kernel.name()
          << ", dx " << d.schemes.dx << ", h " << d.schemes.h
          << ", boundary " << m.boundary->name() << (m.boundary->mirrorVelocity() ? " (mirrorVelocity)" : "")
@@ -208,6 +235,7 @@ void logSetup(const SphSolver& solver)
 class Progress
 {
     const SphSolver& solver_;
+    const Communicator& comm_;
     const double endTime_, t0_, n_, nFluid_;
     const std::int64_t step0_, guard0_;
     const bool tty_;
@@ -215,10 +243,14 @@ class Progress
     Clock::time_point lastReport_, lastWriteWall_;
     std::int64_t lastWriteStep_, lastWriteGuard_;
 
+    //- The guard's corrections since t = 0 (a parallel run's: summed over the ranks, collective)
+    std::int64_t guardTotal() const { return comm_.sumAll(solver_.info().guardCorrections); }
+
 public:
-    Progress(const SphSolver& s, double endTime)
-    :   solver_(s), endTime_(endTime), t0_(s.time()), n_(static_cast<double>(s.particles().size())),
-        nFluid_(static_cast<double>(s.data().nFluid)), step0_(s.timeIndex()), guard0_(s.info().guardCorrections),
+    //- n, nFluid: the particles of every rank (a parallel run's halos not counted)
+    Progress(const SphSolver& s, double endTime, const Communicator& comm, std::size_t n, std::size_t nFluid)
+    :   solver_(s), comm_(comm), endTime_(endTime), t0_(s.time()), n_(static_cast<double>(n)),
+        nFluid_(static_cast<double>(nFluid)), step0_(s.timeIndex()), guard0_(guardTotal()),
         tty_(isatty(fileno(stderr))), wall0_(Clock::now()),
         lastReport_(wall0_), lastWriteWall_(wall0_), lastWriteStep_(step0_), lastWriteGuard_(guard0_)
     {}
@@ -234,14 +266,15 @@ public:
              << ", " << std::scientific << std::setprecision(3) << pss << std::defaultfloat
              << std::setprecision(6) << " particle-steps/s";
         const std::int64_t steps = solver_.timeIndex() - lastWriteStep_;
+        const std::int64_t guard = guardTotal();
         if (solver_.wallGuard().active() && steps > 0)   // the guard's put-backs per step since the last write
             Info << ", guard " << std::setprecision(3)
-                 << static_cast<double>(solver_.info().guardCorrections - lastWriteGuard_) / static_cast<double>(steps)
+                 << static_cast<double>(guard - lastWriteGuard_) / static_cast<double>(steps)
                  << std::setprecision(6) << " per step";
         Info << "\n";
         lastWriteWall_ = now;
         lastWriteStep_ = solver_.timeIndex();
-        lastWriteGuard_ = solver_.info().guardCorrections;
+        lastWriteGuard_ = guard;
     }
 
     void stepped()
@@ -274,11 +307,14 @@ public:
              << " steps, " << std::setprecision(4) << wall << " s wall, " << std::scientific << std::setprecision(3)
              << (wall > 0 ? n_ * steps / wall : 0.0) << std::defaultfloat << " particle-steps/s, "
              << std::setprecision(4) << (solver_.time() > t0_ ? wall / (solver_.time() - t0_) : 0.0)
-             << " wall s per simulated s, " << omp_get_max_threads() << " thread(s)\n";
+             << " wall s per simulated s, " << omp_get_max_threads() << " thread(s)"
+             << (comm_.parallel() ? " x " + std::to_string(comm_.size()) + " processes" : std::string()) << "\n";
+        const std::int64_t guard = guardTotal();
+        const auto runCorrections = comm_.sumAll(static_cast<std::int64_t>(solver_.wallGuard().corrections()));
         if (solver_.wallGuard().active())
         {
-            const double c = static_cast<double>(solver_.info().guardCorrections - guard0_);
-            Info << "Wall penetration guard: " << solver_.wallGuard().corrections()
+            const double c = static_cast<double>(guard - guard0_);
+            Info << "Wall penetration guard: " << runCorrections
                  << " particle corrections (minWallDistance " << solver_.wallGuard().minWallDistance() << " dx), "
                  << std::setprecision(4) << (steps > 0 ? c / steps : 0.0) << " per step, " << std::scientific
                  << std::setprecision(3) << (steps > 0 && nFluid_ > 0 ? c / (steps * nFluid_) : 0.0)
@@ -333,29 +369,77 @@ void warnStaleTimes(const std::filesystem::path& caseDir, double startTime)
             + caseDir.string() + " -time '" + later.front() + ":' -rm (or ./Allclean)");
 }
 
-} // namespace
 
-int runCase(const ArgList& args)
+//- The function objects' loaded patches of rank 0 on every rank
+std::vector<std::string> broadcastPatches(const std::vector<std::string>& patches, const Communicator& comm)
+{
+    ByteBuffer b;
+    if (comm.master())
+    {
+        pack<std::uint64_t>(b, patches.size());
+        for (const auto& p : patches) packString(b, p);
+    }
+    comm.broadcast(b);
+    std::size_t at = 0;
+    std::vector<std::string> out(static_cast<std::size_t>(unpack<std::uint64_t>(b, at)));
+    for (auto& p : out) p = unpackString(b, at);
+    return out;
+}
+
+//- The function objects: rank 0's, on the whole state (StateGather; serial: the solver's data)
+class Sampling
+{
+    const Communicator& comm_;
+    StateGather& gather_;
+    FunctionObjectList functions_;
+
+public:
+    Sampling(const std::filesystem::path& caseDir, SphSolver& solver, const Communicator& comm, StateGather& gather)
+    :   comm_(comm), gather_(gather)
+    {
+        const SolverData& start = gather.gather(solver);   // collective
+        if (comm.master()) functions_ = FunctionObjectList::read(caseDir, start, solver.time());
+        solver.requestPatchLoads(broadcastPatches(functions_.loadedPatches(), comm),
+                                 (caseDir / "system/functions").string());
+    }
+
+    //- Every step: the objects that are due sample (a parallel run gathers the state for them)
+    void sample(const SphSolver& solver)
+    {
+        if (!comm_.parallel()) { functions_.execute(solver.data(), false); return; }
+        if (!comm_.anyAll(comm_.master() && functions_.due(solver.info()))) return;
+        const SolverData& whole = gather_.gather(solver);
+        if (comm_.master()) functions_.execute(whole, false);
+    }
+    void write() { functions_.write(); }
+};
+
+//- The run (serial, or this process's part of a parallel one: comm)
+int runCase(const ArgList& args, const Communicator& comm)
 {
     const auto& caseDir = args.caseDir();
     if (args.found("threads")) omp_set_num_threads(std::max(1, args.getOrDefault<int>("threads", 1)));
     logToStdout(true);   // no data on stdout: the log goes there (twoPhaseSph > log)
+    if (!comm.master()) Info.rdbuf(nullptr);   // one log: rank 0's
     printBanner(args.executable(), args);
 
     ControlDict ctrl = ControlDict::read(caseDir);   // re-read while running (ControlDictWatcher)
-    SphSolver solver = startSolver(caseDir, startDirectory(caseDir, ctrl) / "particles.h5");
-    warnStaleTimes(caseDir, solver.time());
-    logSetup(solver);
+    SphSolver solver = comm.parallel() ? startParallelSolver(caseDir, ctrl, comm)
+                                       : startSolver(caseDir, startDirectory(caseDir, ctrl) / "particles.h5");
+    const auto nFluid = static_cast<std::size_t>(comm.sumAll(static_cast<std::int64_t>(solver.nFluid())));
+    const std::size_t nParticles = nFluid + solver.data().nWall;
+    if (comm.master()) warnStaleTimes(comm.parallel() ? processorDir(caseDir, 0) : caseDir, solver.time());
+    logSetup(solver, nFluid);
 
-    FunctionObjectList functions = FunctionObjectList::read(caseDir, solver.data(), solver.time());
-    solver.requestPatchLoads(functions.loadedPatches(), (caseDir / "system/functions").string());
-    Writer writer(caseDir, ctrl);
+    StateGather gather(comm);
+    Sampling functions(caseDir, solver, comm, gather);
+    Writer writer(caseDir, ctrl, comm, gather);
     writer.write(solver, true);
     solver.prepareSampling();    // wall pressures of the start time for wall probes
-    functions.execute(solver.data(), false);
+    functions.sample(solver);
 
     TimeControl time(ctrl, solver.time(), solver.timeIndex());
-    Progress progress(solver, ctrl.endTime);
+    Progress progress(solver, ctrl.endTime, comm, nParticles, nFluid);
     ControlDictWatcher watcher(caseDir);
     // a stop before endTime (a signal, stopAt): the last completed step's state, as at a write
     const auto stop = [&](const std::string& why, bool write, int status) {
@@ -373,10 +457,11 @@ int runCase(const ArgList& args)
     Info << "Starting time loop\n";
     while (time.running(solver.time()))
     {
-        if (stopSignal)
-            return stop(std::string("Stopped by ") + (stopSignal == SIGINT ? "SIGINT" : "SIGTERM"), true,
-                        128 + stopSignal);
-        watcher.update(ctrl, time, solver.time(), solver.timeIndex());
+        // every rank stops at the same step (mpirun passes the signal to each at its own moment)
+        const int signal = comm.parallel() ? static_cast<int>(comm.maxAll(stopSignal)) : stopSignal;
+        if (signal)
+            return stop(std::string("Stopped by ") + (signal == SIGINT ? "SIGINT" : "SIGTERM"), true, 128 + signal);
+        watcher.update(ctrl, time, solver.time(), solver.timeIndex(), comm);
         if (ctrl.stopAt == StopAt::writeNow) return stop("Stopped by stopAt writeNow", true, 0);
         if (ctrl.stopAt == StopAt::noWriteNow) return stop("Stopped by stopAt noWriteNow", false, 0);
         const double dt = time.deltaT(solver.time(), solver.timeIndex(),
@@ -386,7 +471,7 @@ int runCase(const ArgList& args)
         solver.forces();
         solver.integrate(dt);
         solver.postSolve();
-        functions.execute(solver.data(), false);
+        functions.sample(solver);
 
         const bool doWrite = time.writeNow(solver.time(), solver.timeIndex());
         if (doWrite || time.atEnd(solver.time()))
@@ -402,6 +487,34 @@ int runCase(const ArgList& args)
     progress.summary();
     Info << "End\n";
     return 0;
+}
+
+} // namespace
+
+int runCase(const ArgList& args)
+{
+    if (!args.found("parallel")) return runCase(args, Communicator::serial());
+    MpiSession mpi;   // FatalError in a build without MPI
+    const Communicator& comm = Communicator::world();
+    try
+    {
+        return runCase(args, comm);
+    }
+    catch (const DivergenceError& e)
+    {
+        // every rank stops here together (checkDivergence): the one that found the particle says so
+        if (std::string(e.what()).find("on another processor") == std::string::npos || comm.master())
+            std::cerr << "--> FATAL ERROR" << (comm.master() ? "" : " (processor " + std::to_string(comm.rank()) + ")")
+                      << ": " << printableMessage(e.what()) << std::endl;
+        return 1;
+    }
+    catch (const std::exception& e)
+    {
+        // one rank's error while the others may wait for it: end them all
+        std::cerr << "--> FATAL ERROR (processor " << comm.rank() << " of " << comm.size()
+                  << "): " << printableMessage(e.what()) << std::endl;
+        comm.abort(1);
+    }
 }
 
 } // namespace sph

@@ -12,7 +12,14 @@ Description
     paper's pressure-interpolation boundary (eq. 15).
 
 Usage
-    twoPhaseSph [-case DIR] [-threads N]
+    twoPhaseSph [-case DIR] [-threads N] [-parallel]
+
+    -parallel  one process of a parallel run (mpirun -np N twoPhaseSph
+               -parallel, OpenFOAM's way): reads and writes processor<r>/
+               of the case (decomposeParticles makes them from a serial
+               case, reconstructParticles puts them together); rank 0 writes
+               the log, the VTK files and postProcessing/ as a serial run
+               does (README, "Running in parallel")
 
     Reads   system/controlDict, system/sphSchemes, system/functions (optional),
             constant/phaseProperties, constant/g, constant/motionProperties
@@ -42,6 +49,8 @@ Examples
 int main(int argc, char** argv)
 {
     return sph::runApplication(argc, argv, applicationUsage,
-        {{"threads", "N", "Number of OpenMP threads (default: OMP_NUM_THREADS or all cores)"}},
+        {{"threads", "N", "Number of OpenMP threads (default: OMP_NUM_THREADS or all cores)"},
+         {"parallel", "", "Run in parallel: mpirun -np N twoPhaseSph -parallel on the processor directories of "
+                          "decomposeParticles"}},
         [](const sph::ArgList& args) { return sph::runCase(args); });
 }

@@ -6,6 +6,7 @@
 #include "PressureInterpolationBoundary_Gong2016.H"
 
 #include <algorithm>
+#include <cmath>
 
 namespace sph
 {
@@ -17,6 +18,14 @@ std::vector<std::int64_t> BoundaryTreatment::wallParticleIds(const ParticleSet& 
         if (!P.isFluid(i)) ids.push_back(P.id[i]);
     std::sort(ids.begin(), ids.end());
     return ids;
+}
+
+double BoundaryTreatment::maxWallDepth(const ParticleSet& P)
+{
+    double depth = 0.0;
+    for (std::size_t i = 0; i < P.size(); ++i)
+        if (!P.isFluid(i)) depth = std::max(depth, std::hypot(P.x[i] - P.wx[i], P.y[i] - P.wy[i]));
+    return depth;
 }
 
 const BoundaryTreatment::Table& BoundaryTreatment::table()

@@ -55,6 +55,11 @@ public:
     virtual void updateWalls(SolverData&) = 0;
     //- Whether wall densities follow the continuity equation (eq. 3)
     virtual bool wallsIntegrateDensity() const = 0;
+    //- How far from a wall particle the fluid that sets its pressure reaches
+    //  (after init): a parallel run's halo is this plus the kernel support
+    //  deep, so that the walls next to a rank's own fluid see all of theirs.
+    //  Default: the kernel support (a Shepard sum around the wall particle).
+    virtual double fluidReach(const SolverData& d) const { return d.schemes.support(); }
 
     //- boundary { mirrorVelocity on; } (common key, default off: the paper's):
     //  the fluid's continuity sees wall neighbours at the velocity mirrored
@@ -73,6 +78,8 @@ protected:
     //- The ids of every wall and body particle, sorted (treatments that visit
     //  them all in updateWalls keep these: ids survive the cell sort)
     static std::vector<std::int64_t> wallParticleIds(const ParticleSet& P);
+    //- The largest distance of a wall or body particle from its foot point
+    static double maxWallDepth(const ParticleSet& P);
 
 private:
     bool mirrorVelocity_ = false;

@@ -106,6 +106,9 @@ public:
     void init(SolverData& d) override;
     void updateWalls(SolverData& d) override;
     bool wallsIntegrateDensity() const override { return false; }
+    //- The ghost node lies as far inside the fluid as the particle is behind
+    //  the wall; its interpolation sums the fluid within the support
+    double fluidReach(const SolverData& d) const override { return 2.0 * maxWallDepth(d.p) + d.schemes.support(); }
 
     //- The ghost value of wall particle b (level-n fluid state, current cell list)
     template<class Kernel>

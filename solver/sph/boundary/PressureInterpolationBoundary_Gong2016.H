@@ -105,6 +105,13 @@ public:
     void init(SolverData& d) override;
     void updateWalls(SolverData& d) override;
     bool wallsIntegrateDensity() const override { return false; }
+    //- A wall particle's sensor: segments within sensorRadius of its foot, each
+    //  fed by the fluid within the projection distance (and half a segment
+    //  along it)
+    double fluidReach(const SolverData& d) const override
+    {
+        return maxWallDepth(d.p) + sensorRadius_ * d.schemes.h + segLength_ + distance_ + d.schemes.support();
+    }
 
     std::size_t nSegments() const { return segmentIds_.size(); }
 };

@@ -143,7 +143,8 @@ void WallPenetrationGuard::apply(SolverData& d)
         d.cells.forEachRangeInBox(fx, fy, reach, [&](std::size_t b0, std::size_t b1) {
             for (std::size_t a = b0; a < b1; ++a)
             {
-                if (!P.isFluid(a)) continue;
+                // a parallel run's halo copy is put back by its own rank (and counted there)
+                if (!P.isFluid(a) || d.isHalo(a)) continue;
                 const double rx = P.x[a] - fx, ry = P.y[a] - fy;
                 const double dn = rx * nx + ry * ny;
                 // only a particle that can have just crossed: at most 0.5 dx behind the

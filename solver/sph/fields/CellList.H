@@ -93,6 +93,17 @@ public:
     //- Permutation: sorted position -> index before sorting
     const std::vector<std::uint32_t>& order() const { return order_; }
 
+    //- After build: each cell's particles ordered by key[index] (ascending,
+    //  keys unique): the order no longer depends on the order the particles
+    //  came in (a parallel run's, whose ranks receive particles in any order)
+    template<class Key> void orderCellsBy(const Key& key)
+    {
+        for (std::size_t c = 0; c + 1 < start_.size(); ++c)
+            if (start_[c + 1] - start_[c] > 1)
+                std::sort(order_.begin() + start_[c], order_.begin() + start_[c + 1],
+                          [&](std::uint32_t a, std::uint32_t b) { return key[a] < key[b]; });
+    }
+
     //- After the caller reordered the particles with order(): the cell
     //  ranges already fit the new order (same counts per cell), so only the
     //  permutation becomes the identity (saves a second build)

@@ -8,6 +8,7 @@ namespace sph
 void updateParticleIndex(SolverData& d)
 {
     const auto& P = d.p;
+    if (d.comm) std::fill(d.indexOfId.begin(), d.indexOfId.end(), -1);   // a parallel run's ids come and go
     for (std::size_t i = 0; i < P.size(); ++i)
         d.indexOfId[static_cast<std::size_t>(P.id[i])] = static_cast<std::int64_t>(i);
 }
@@ -16,6 +17,7 @@ void sortParticlesByCell(SolverData& d)
 {
     auto& P = d.p;
     d.cells.build(P.x, P.y);
+    if (d.canonicalOrder) d.cells.orderCellsBy(P.id);
     if (d.cells.isIdentity()) return;
     const auto& order = d.cells.order();
     const std::size_t n = order.size();

@@ -5,7 +5,9 @@
   list (counting sort, stable) and, when the order changed, gathers every
   field of the ParticleSet into the new order in parallel (no allocation:
   SolverData holds one scratch buffer per field type). Afterwards the cell
-  ranges refer to the particle indices and indexOfId is current.
+  ranges refer to the particle indices and indexOfId is current. With
+  SolverData::canonicalOrder (a parallel run) a cell's particles are in id
+  order, whatever order they arrived in.
 \*---------------------------------------------------------------------------*/
 #pragma once
 

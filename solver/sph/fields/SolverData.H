@@ -9,6 +9,7 @@
 #pragma once
 
 #include "CellList.H"
+#include "Communicator.H"
 #include "ParticleSet.H"
 #include "PhaseProperties.H"
 #include "SphSchemes.H"
@@ -137,6 +138,16 @@ struct SolverData
     CellList cells;
     std::size_t nFluid = 0, nWall = 0;
 
+    // A parallel run (SphSolver::Parallel; serial: comm nullptr): this rank
+    // holds the fluid particles of its subdomain, copies of the other ranks'
+    // fluid particles within the halo depth (layer haloLayer: their rates are
+    // computed and dropped) and every wall and body particle (replicated)
+    const Communicator* comm = nullptr;
+    std::size_t nGlobal = 0;            //!< particles of all ranks (ids are 0 .. nGlobal - 1)
+    bool canonicalOrder = false;        //!< cells hold their particles in id order (CellSort.H)
+    static constexpr std::int32_t haloLayer = -2;
+    bool isHalo(std::size_t i) const { return p.layer[i] == haloLayer; }
+
     //- The number of fluid (fluid true) or wall and body particles of each phase
     std::vector<std::size_t> particlesPerPhase(bool fluid) const
     {
@@ -154,17 +165,19 @@ struct SolverData
 
     //- Sum over the fluid particles of m_a times their loadShare for the
     //  load slots first .. first + count - 1: count * bodyLoad::size numbers
-    //  (serial: the same sum at any thread count)
+    //  (serial: the same sum at any thread count; parallel: over every rank's
+    //  own particles, halos left out)
     std::vector<double> sumLoadShares(std::size_t first, std::size_t count) const
     {
         std::vector<double> sum(bodyLoad::size * count, 0.0);
         const std::size_t stride = bodyLoad::size * nLoadSlots;
         for (std::size_t a = 0; a < p.size(); ++a)
         {
-            if (!p.isFluid(a)) continue;
+            if (!p.isFluid(a) || isHalo(a)) continue;
             const double* s = loadShare.data() + a * stride + bodyLoad::size * first;
             for (std::size_t q = 0; q < sum.size(); ++q) sum[q] += p.m[a] * s[q];
         }
+        if (comm) comm->sumAll(sum);
         return sum;
     }
 
@@ -195,7 +208,7 @@ struct SolverData
     {
         const std::size_t n = p.size();
         for (auto* a : {&un, &vn, &rhon, &c, &wax, &way, &wpw}) a->assign(n, 0.0);
-        indexOfId.assign(n, -1);
+        indexOfId.assign(std::max(n, nGlobal), -1);
     }
 };
 

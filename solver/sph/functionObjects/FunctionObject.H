@@ -68,6 +68,9 @@ public:
     //- Sample the current state (time d.info.time). force = true ignores the
     //  object's executeControl (probeParticles on saved times).
     virtual void execute(const SolverData& d, bool force = false) = 0;
+    //- Whether execute(d) would sample now (no side effect: a parallel run
+    //  gathers the state only then)
+    virtual bool due(const StateInfo&) const { return true; }
     //- Flush output (write times, end of run)
     virtual void write() {}
     //- Print the buffered samples (toStdout mode) to os; nothing otherwise
@@ -109,6 +112,11 @@ public:
     static const std::vector<std::string>& typeNames();
 
     void execute(const SolverData& d, bool force = false) { for (auto& f : objects_) f->execute(d, force); }
+    //- Whether an object would sample now
+    bool due(const StateInfo& info) const
+    {
+        return std::any_of(objects_.begin(), objects_.end(), [&](const auto& f) { return f->due(info); });
+    }
     void write() { for (auto& f : objects_) f->write(); }
     //- Print every object's buffered samples (toStdout mode)
     void print(std::ostream& os) const { for (const auto& f : objects_) f->print(os); }

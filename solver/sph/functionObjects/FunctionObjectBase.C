@@ -40,6 +40,15 @@ ExecuteControl::ExecuteControl(const Dictionary& dict)
 }
 
 
+bool ExecuteControl::wouldBeDue(const StateInfo& info) const
+{
+    if (!enabled_) return false;
+    const std::int64_t now = mode_ == Mode::timeStep ? info.step
+                                                     : static_cast<std::int64_t>(std::floor(info.time / interval_ + 1e-6));
+    if (now == last_) return false;
+    return mode_ != Mode::timeStep || now % static_cast<std::int64_t>(interval_) == 0;
+}
+
 bool ExecuteControl::due(const StateInfo& info, bool force)
 {
     std::int64_t now;

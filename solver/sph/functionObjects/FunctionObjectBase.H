@@ -37,6 +37,8 @@ public:
     //  time reached a new multiple of the interval (relative tolerance
     //  1e-6 of the interval). Never twice for the same step / multiple.
     bool due(const StateInfo& info, bool force);
+    //- Whether due(info, false) would say yes, without remembering it
+    bool wouldBeDue(const StateInfo& info) const;
 
     bool enabled() const { return enabled_; }
     Mode mode() const { return mode_; }
@@ -59,6 +61,7 @@ public:
     {
         if (control_.due(d.info, force)) sample(d);
     }
+    bool due(const StateInfo& info) const final { return control_.wouldBeDue(info); }
     void write() override;
     void print(std::ostream& os) const override;
 

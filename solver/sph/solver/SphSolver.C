@@ -5,6 +5,7 @@
 #include "Kernels.H"
 #include "WallPhaseStates.H"
 #include "PairRates.H"
+#include "ParticleExchange.H"
 
 #include <algorithm>
 #include <cmath>
@@ -15,8 +16,15 @@ namespace sph
 {
 
 SphSolver::SphSolver(ParticleSet particles, StateInfo info, SphSchemes schemes,
-                     PhaseProperties phases, Vector2 g)
+                     PhaseProperties phases, Vector2 g, const SphParallel* parallel)
 {
+    if (parallel)
+    {
+        d_.comm = parallel->comm;
+        d_.nGlobal = parallel->nGlobal;
+        d_.canonicalOrder = true;   // the same sums in the same order on any decomposition
+        decomposition_ = parallel->decomposition;
+    }
     d_.p = std::move(particles);
     d_.info = std::move(info);
     d_.schemes = schemes;
@@ -48,7 +56,8 @@ SphSolver::SphSolver(ParticleSet particles, StateInfo info, SphSchemes schemes,
             throw StateError("particle id " + std::to_string(P.id[i]) + " has phase index "
                              + std::to_string(P.phase[i]) + " but constant/phaseProperties lists "
                              + std::to_string(d_.phases.size()) + " phase(s)");
-        if (P.id[i] < 0 || static_cast<std::size_t>(P.id[i]) >= P.size())
+        const std::size_t nIds = d_.comm ? d_.nGlobal : P.size();
+        if (P.id[i] < 0 || static_cast<std::size_t>(P.id[i]) >= nIds)
             throw StateError("particle ids must be 0..N-1 (found id " + std::to_string(P.id[i]) + ")");
         if (P.isFluid(i)) ++d_.nFluid; else ++d_.nWall;
     }
@@ -64,7 +73,7 @@ SphSolver::SphSolver(ParticleSet particles, StateInfo info, SphSchemes schemes,
     models_.guard.init(d_);
 
     for (const auto& ph : d_.phases.phases()) laminar_ = laminar_ || ph.nu > 0.0;
-    multiPhase_ = d_.multiPhase();
+    multiPhase_ = d_.comm ? d_.comm->anyAll(d_.multiPhase()) : d_.multiPhase();
     // The sane density range of each phase: where its EOS term (rho/rho0)^gamma stays within
     // [2^-7, 2^7], i.e. [0.5, 2] x rho0 for the water's gamma 7 (pressures from -B to 127 B:
     // nothing a weakly compressible run reaches unless it diverged). For an air of gamma 1.4
@@ -80,15 +89,43 @@ SphSolver::SphSolver(ParticleSet particles, StateInfo info, SphSchemes schemes,
     // the paper's interface terms couple a light particle to the stiff
     // phase's EOS; the Riemann interface does not
     models_.timeStep->init(d_, models_.boundary->wallsIntegrateDensity(), !models_.interface);
+
+    if (d_.comm) startParallel();
 }
 
-SphSolver SphSolver::fromCase(const std::filesystem::path& caseDir, ParticleSet p, StateInfo info)
+void SphSolver::startParallel()
+{
+    // walls that integrate their density (dynamic) would need their state kept alike on
+    // every rank; the other treatments recompute theirs from the fluid every step
+    if (models_.boundary->wallsIntegrateDensity())
+        throw FatalError("system/sphSchemes: boundary type " + models_.boundary->name()
+                         + " is not available in a parallel run yet (its wall particles follow their own "
+                           "continuity): use pressureInterpolation, Adami2012 or mDBC");
+    haloDepth_ = d_.schemes.support() + models_.boundary->fluidReach(d_);
+    exchange();
+}
+
+void SphSolver::exchange()
+{
+    if (!d_.comm) return;
+    exchangeParticles(d_, *decomposition_, haloDepth_);
+    const std::size_t n = d_.p.size();
+    d_.resizeScratch();
+    models_.xsph.u.assign(n, 0.0);
+    models_.xsph.v.assign(n, 0.0);
+    kNext_.assign(n, 1.0);
+    d_.loadShare.assign(n * d_.nLoadSlots * bodyLoad::size, 0.0);
+    updateParticleIndex(d_);
+}
+
+SphSolver SphSolver::fromCase(const std::filesystem::path& caseDir, ParticleSet p, StateInfo info,
+                              const SphParallel* parallel)
 {
     const std::vector<std::string> groups = info.groupNames;
     PhaseProperties phases = PhaseProperties::read(caseDir);
     const Vector2 g = readGravity(caseDir);
     phases.resolveSoundSpeeds(info.liquidDepth, g, "the state file");
-    SphSolver s(std::move(p), std::move(info), SphSchemes::read(caseDir), std::move(phases), g);
+    SphSolver s(std::move(p), std::move(info), SphSchemes::read(caseDir), std::move(phases), g, parallel);
     s.setMotion(PrescribedMotion::read(caseDir, groups));
     s.setBodies(RigidBodies::read(caseDir, groups));
     return s;
@@ -174,6 +211,11 @@ void SphSolver::setDomain()
         {
             x0 = std::min(x0, P.x[i]); x1 = std::max(x1, P.x[i]);
             y0 = std::min(y0, P.y[i]); y1 = std::max(y1, P.y[i]);
+        }
+        if (d_.comm)   // the box of every rank's particles: the serial run's
+        {
+            x0 = d_.comm->minAll(x0); y0 = d_.comm->minAll(y0);
+            x1 = d_.comm->maxAll(x1); y1 = d_.comm->maxAll(y1);
         }
         if (P.size() == 0) { x0 = y0 = 0; x1 = y1 = 1; }
         const double m = 0.1 * std::max(x1 - x0, y1 - y0) + 4.0 * d_.schemes.h;
@@ -267,7 +309,7 @@ void SphSolver::forces()
     double fx = 0, fy = 0, pw = 0;
     for (std::size_t i = 0; i < P.size(); ++i)
     {
-        if (!P.isFluid(i)) continue;
+        if (!P.isFluid(i) || d_.isHalo(i)) continue;   // a halo's share is its own rank's
         const double wx = P.m[i] * d_.wax[i], wy = P.m[i] * d_.way[i];
         fx += wx;
         fy += wy;
@@ -291,7 +333,7 @@ void SphSolver::checkDivergence(double dt) const
     #pragma omp parallel for schedule(static) reduction(max : failed)
     for (std::size_t i = 0; i < n; ++i)
     {
-        if (!P.isFluid(i)) continue;
+        if (!P.isFluid(i) || d_.isHalo(i)) continue;
         const double r = P.rho[i] / phases[P.phase[i]].rho0;
         const std::size_t ph = static_cast<std::size_t>(P.phase[i]);
         const bool ok = std::isfinite(P.x[i]) && std::isfinite(P.y[i]) && std::isfinite(P.u[i])
@@ -299,12 +341,17 @@ void SphSolver::checkDivergence(double dt) const
                      && P.y[i] >= ymin && P.y[i] <= ymax && r >= densityMin_[ph] && r <= densityMax_[ph];
         if (!ok) failed = 1;
     }
-    if (!failed) return;
+    // every rank stops together (one rank alone would leave the others waiting)
+    const bool anyFailed = d_.comm ? d_.comm->anyAll(failed != 0) : failed != 0;
+    if (!anyFailed) return;
+    if (!failed)
+        throw DivergenceError("the run diverged at step " + std::to_string(d_.info.step + 1) + " on another "
+                              "processor (its message names the particle)");
     {
         // report the first failing particle (serial, deterministic)
         for (std::size_t i = 0; i < n; ++i)
         {
-            if (!P.isFluid(i)) continue;
+            if (!P.isFluid(i) || d_.isHalo(i)) continue;
             const double r = P.rho[i] / phases[P.phase[i]].rho0;
             const bool finite = std::isfinite(P.x[i]) && std::isfinite(P.y[i])
                              && std::isfinite(P.u[i]) && std::isfinite(P.v[i]) && std::isfinite(r);
@@ -378,6 +425,7 @@ void SphSolver::integrate(double dt)
 
 void SphSolver::postSolve()
 {
+    exchange();   // a parallel run's particles of level n + 1: migrated, halos renewed
     if (!models_.reinit->due(d_.info.step)) return;
     // cell lists refer to the positions of level n; the particles have
     // moved by at most ~0.3 h since, so rebuild for an exact support.

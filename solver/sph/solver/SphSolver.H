@@ -19,6 +19,7 @@
 \*---------------------------------------------------------------------------*/
 #pragma once
 
+#include "Decomposition.H"
 #include "Error.H"
 #include "PrescribedMotion.H"
 #include "RigidBodies.H"
@@ -28,6 +29,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -47,9 +49,20 @@ struct StateError : FatalError
     using FatalError::FatalError;
 };
 
+//- What makes a solver one rank of a parallel run (issue 16; ParticleExchange.H):
+//  the ranks, the boxes they own, and the particles of all ranks together
+struct SphParallel
+{
+    const Communicator* comm = nullptr;
+    Decomposition decomposition;
+    std::size_t nGlobal = 0;
+};
+
 class SphSolver
 {
     SolverData d_;
+    std::optional<Decomposition> decomposition_;   //!< a parallel run's boxes
+    double haloDepth_ = 0.0;                       //!< support + the boundary's fluid reach
     SphModels models_;   //!< the models of system/sphSchemes
     std::vector<double> kNext_;   //!< the switch's k^{n+1}, swapped with the particles' k
     // motion of walls and bodies (constant/motionProperties)
@@ -68,10 +81,16 @@ class SphSolver
     //- DivergenceError naming the first fluid particle that is not finite,
     //  left the domain or has an insane density after the step of size dt
     void checkDivergence(double dt) const;
+    //- A parallel run: migrate, renew the halos, resize the per-particle scratch
+    void exchange();
+    //- A parallel run's checks and first exchange (end of the constructor)
+    void startParallel();
 
 public:
+    //- parallel: this rank's fluid particles and every wall and body particle
+    //  (SphParallel; nullptr: a serial run)
     SphSolver(ParticleSet particles, StateInfo info, SphSchemes schemes,
-              PhaseProperties phases, Vector2 g);
+              PhaseProperties phases, Vector2 g, const SphParallel* parallel = nullptr);
 
     //- Prescribed wall motion (sets the walls' velocities and accelerations now)
     void setMotion(PrescribedMotion m);
@@ -90,10 +109,19 @@ public:
 
     //- Construct by reading system/sphSchemes, constant/phaseProperties, constant/g
     //  and constant/motionProperties (optional: motion, bodies)
-    static SphSolver fromCase(const std::filesystem::path& caseDir, ParticleSet p, StateInfo info);
+    static SphSolver fromCase(const std::filesystem::path& caseDir, ParticleSet p, StateInfo info,
+                              const SphParallel* parallel = nullptr);
 
-    //- The largest stable step at this level (the time-step law, timeStep/StableTimeStep.H)
-    double maxDeltaT(double maxCo) const { return models_.timeStep->maxDeltaT(d_, maxCo); }
+    //- The largest stable step at this level (the time-step law, timeStep/StableTimeStep.H;
+    //  the smallest of all ranks')
+    double maxDeltaT(double maxCo) const
+    {
+        const double dt = models_.timeStep->maxDeltaT(d_, maxCo);
+        return d_.comm ? d_.comm->minAll(dt) : dt;
+    }
+    //- A parallel run's boxes (nullptr: serial)
+    const Decomposition* decomposition() const { return decomposition_ ? &*decomposition_ : nullptr; }
+    double haloDepth() const { return haloDepth_; }
     void preSolve();
     void boundaryPressure();
     void forces();
