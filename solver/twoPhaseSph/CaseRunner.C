@@ -504,15 +504,15 @@ int runCase(const ArgList& args)
     {
         // every rank stops here together (checkDivergence): the one that found the particle says so
         if (std::string(e.what()).find("on another processor") == std::string::npos || comm.master())
-            std::cerr << "--> FATAL ERROR" << (comm.master() ? "" : " (processor " + std::to_string(comm.rank()) + ")")
-                      << ": " << printableMessage(e.what()) << std::endl;
+            std::cerr << "--> FATAL ERROR" + (comm.master() ? std::string() : " (processor " + std::to_string(comm.rank()) + ")")
+                             + ": " + printableMessage(e.what()) + "\n" << std::flush;
         return 1;
     }
     catch (const std::exception& e)
     {
         // one rank's error while the others may wait for it: end them all
-        std::cerr << "--> FATAL ERROR (processor " << comm.rank() << " of " << comm.size()
-                  << "): " << printableMessage(e.what()) << std::endl;
+        std::cerr << "--> FATAL ERROR (processor " + std::to_string(comm.rank()) + " of " + std::to_string(comm.size())
+                         + "): " + printableMessage(e.what()) + "\n" << std::flush;
         comm.abort(1);
     }
 }

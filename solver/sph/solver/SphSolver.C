@@ -431,6 +431,9 @@ void SphSolver::postSolve()
     // moved by at most ~0.3 h since, so rebuild for an exact support.
     sortParticlesByCell(d_);
     models_.reinit->apply(d_);
+    // the halos' re-initialised densities are wrong at the halo's outer edge (part of their
+    // neighbours are missing): their own ranks' values replace them
+    exchange();
 }
 
 } // namespace sph

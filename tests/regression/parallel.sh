@@ -1,0 +1,177 @@
+#!/bin/bash
+# ctest-timeout: 900
+# Parallel runs against serial ones (issue 16): decomposeParticles, mpirun -np N twoPhaseSph
+# -parallel (oversubscribed: this machine has 2 cores), reconstructParticles, on
+#   zhou1999      the dam break, mDBC + mirrorVelocity, dx 0.04, to 0.4 s (t* 1.6, the
+#                 front half way to the wall), rcb: the column is cut in x, particles
+#                 migrate across the cut as it collapses;
+#   tank          hydrostatic/tank, pressureInterpolation (eq. 15, the widest halo), dx 0.04,
+#                 0.5 s, hierarchical (2 2) for -np 4 (a corner where four boxes meet);
+#   roll          sloshing/chen2013Roll, a rolling tank (walls moving with the prescribed
+#                 motion), dx 0.02, 0.5 s, simple (n (3 1));
+#   twoPhase      damBreak/zhou1999TwoPhase, water and air (Riemann interface, the air's
+#                 density by summation), dx 0.04, 0.1 s, rcb.
+# Checked, with why:
+#   - every particle's state after reconstructParticles identical (bitwise) for every
+#     process count: the cells hold their particles in id order and the halos reach every
+#     neighbour, so each particle's sums run over the same neighbours in the same order
+#     (ParticleExchange.H); only sums over all particles (loads, totals) change order;
+#   - the serial run within 1e-9 m and 1e-6 of each field's largest value (its cells keep the
+#     order the particles came in: the same sums in another order; measured 1.6e-13 m and
+#     1.1e-11 at most): the round-off of a changed sum order, not a difference of method;
+#     the two-phase run within 1e-4 m and 1e-2: its air (physical, c 343 m/s, at dx 0.04:
+#     speeds up to 9 m/s, accelerations 1.3e4 m/s^2) amplifies round-off, measured 8.3e-6 m
+#     and 9e-4 from serial, where the same serial run with its particles read in reverse
+#     order differs from it by 2.0e-6 m and 2e-3 m/s (2026-12-24);
+#   - postProcessing/ (probes, gauges, energy, extremes, forces) of rank 0 the serial run's
+#     files: the same numbers within 1e-6 relative plus 1e-9 (the two-phase run: 1e-2 of each
+#     column's largest value);
+#   - a parallel restart (startFrom latestTime) bitwise the uninterrupted run's files
+#     (cmp of every processor's state);
+#   - errors: a process count that does not fit the decomposition, a case not decomposed,
+#     the dynamic boundary (not available in parallel yet).
+# Usage: bash parallel.sh <binDir> <sourceDir>; exit 77 (skipped) in a build without MPI.
+set -euo pipefail
+. "$2/tests/lib/regressionFunctions"
+work=${KEEP_WORK:-$(mktemp -d)}; [ -n "${KEEP_WORK:-}" ] || trap 'rm -rf "$work"' EXIT
+BIN=$(cd "$BIN" && pwd -P)
+command -v mpirun > /dev/null || { echo "SKIP: no mpirun (Open MPI: etc/bootstrap installs it)"; exit 77; }
+if ! "$BIN/twoPhaseSph" -help | grep -q -- "-parallel"; then echo "FAIL: twoPhaseSph has no -parallel"; exit 1; fi
+export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMP_NUM_THREADS=1
+mpi() { local np=$1; shift; mpirun --oversubscribe -np "$np" "$BIN/twoPhaseSph" -parallel "$@"; }
+
+# setUp <name> <tutorial> <sphSchemes entries> <controlDict entries> <decomposeParDict body>
+setUp() {
+    local c="$work/$1/serial"
+    prepareCase "$2" "$c"
+    variant "$c" sphSchemes "$3"
+    variant "$c" controlDict "$4 writeVTK no;"
+    rm -f "$c/constant/motionProperties.variant"
+    printf 'FoamFile { version 2.0; format ascii; class dictionary; object decomposeParDict; }\n%s\n' "$5" \
+        > "$c/system/decomposeParDict"
+    for app in seedParticles makeBoundaryParticles; do
+        "$BIN/$app" -case "$c" > "$c/log.$app" 2>&1 || { tail -20 "$c/log.$app"; exit 1; }
+    done
+}
+
+# runAll <name> <process counts...>: the serial run and one parallel run per count
+runAll() {
+    local name=$1; shift
+    local s="$work/$name/serial"
+    for np in "$@"; do
+        local p="$work/$name/np$np"
+        cp -r "$s" "$p"
+        sed -i "s/numberOfSubdomains [0-9]*;/numberOfSubdomains $np;/" "$p/system/decomposeParDict"
+        [ "$np" -gt 1 ] || echo "numberOfSubdomains 1; method rcb;" > "$p/system/decomposeParDict"
+        "$BIN/decomposeParticles" -case "$p" > "$p/log.decomposeParticles" 2>&1 || { cat "$p/log.decomposeParticles"; exit 1; }
+    done
+    "$BIN/twoPhaseSph" -case "$s" > "$s/log.twoPhaseSph" 2>&1 || { tail -20 "$s/log.twoPhaseSph"; exit 1; }
+    for np in "$@"; do
+        local p="$work/$name/np$np"
+        (cd "$p" && mpi "$np" > log.twoPhaseSph 2>&1) || { echo "FAIL: $name -np $np"; tail -20 "$p/log.twoPhaseSph"; exit 1; }
+        "$BIN/reconstructParticles" -case "$p" > "$p/log.reconstructParticles" 2>&1 || { cat "$p/log.reconstructParticles"; exit 1; }
+        grep -q "imbalance" "$p/log.decomposeParticles"
+        echo "$name -np $np: $(grep -m1 'Run summary' "$p/log.twoPhaseSph")"
+    done
+}
+
+setUp zhou1999 damBreak/zhou1999 "particleSpacing 0.04;" "endTime 0.4; writeInterval 0.2;" \
+    "numberOfSubdomains 2; method rcb;"
+runAll zhou1999 1 2 3
+setUp tank hydrostatic/tank "particleSpacing 0.04;" "endTime 0.5; writeInterval 0.25;" \
+    "numberOfSubdomains 4; method hierarchical; hierarchicalCoeffs { n (2 2); }"
+runAll tank 4
+setUp roll sloshing/chen2013Roll "particleSpacing 0.02;" "endTime 0.5; writeInterval 0.25;" \
+    "numberOfSubdomains 3; method simple; simpleCoeffs { n (3 1); }"
+runAll roll 1 3
+setUp twoPhase damBreak/zhou1999TwoPhase "particleSpacing 0.04;" "endTime 0.1; writeInterval 0.05;" \
+    "numberOfSubdomains 2; method rcb;"
+runAll twoPhase 1 2
+
+"$PY" - "$work" <<'PYEOF'
+import sys, os, glob, h5py, numpy as np
+work = sys.argv[1]
+ok = True
+# positions [m], fields (of their largest value), postProcessing (relative; two phases: of
+# the column's largest value): see the header
+TOL = {"twoPhase": (1e-4, 1e-2, 1e-2)}
+def fail(msg):
+    global ok
+    ok = False
+    print("FAIL:", msg)
+def state(case, t):
+    f = h5py.File(os.path.join(case, t, "particles.h5"))
+    order = np.argsort(f["particles/id"][:])
+    return {k: f["particles"][k][:][order] for k in f["particles"]}
+def latest(case):
+    return max((d for d in os.listdir(case) if d.replace(".", "").isdigit()), key=float)
+for name in sorted(os.listdir(work)):
+    runs = sorted(d for d in os.listdir(os.path.join(work, name)) if d.startswith("np"))
+    serial = os.path.join(work, name, "serial")
+    tolX, tolField, tolPost = TOL.get(name, (1e-9, 1e-6, 1e-6))
+    t = latest(serial)
+    s = state(serial, t)
+    first = None
+    for r in runs:
+        p = state(os.path.join(work, name, r), t)
+        if set(p) != set(s) or len(p["id"]) != len(s["id"]) or not np.array_equal(p["id"], s["id"]):
+            fail(f"{name} {r}: not the serial run's particles"); continue
+        if first is None:
+            first = (r, p)
+        else:
+            diff = [k for k in p if not np.array_equal(p[k], first[1][k])]
+            if diff: fail(f"{name}: {r} differs from {first[0]} in {diff}")
+            else: print(f"PASS: {name}: {r} bitwise {first[0]} at t = {t}")
+        dxmax = max(np.max(np.abs(p["x"] - s["x"])), np.max(np.abs(p["y"] - s["y"])))
+        rel = max(float(np.max(np.abs(p[k] - s[k]) / (np.abs(s[k]) + 1e-300 + np.max(np.abs(s[k]))))) for k in p
+                  if p[k].dtype.kind == "f")
+        if dxmax > tolX or rel > tolField: fail(f"{name} {r}: positions {dxmax:.2e} m, fields {rel:.2e} from serial")
+        else: print(f"PASS: {name} {r}: serial within {dxmax:.1e} m, {rel:.1e} relative")
+        for f in sorted(glob.glob(os.path.join(serial, "postProcessing", "*", "*", "*"))):
+            g = f.replace(serial, os.path.join(work, name, r))
+            if not os.path.exists(g): fail(f"{name} {r}: no {os.path.relpath(g, work)}"); continue
+            a = [l.split() for l in open(f) if not l.startswith("#")]
+            b = [l.split() for l in open(g) if not l.startswith("#")]
+            if len(a) != len(b): fail(f"{name} {r}: {os.path.basename(f)} has {len(b)} rows, serial {len(a)}"); continue
+            try:
+                x = np.array(a, float); y = np.array(b, float)
+            except ValueError:
+                if a != b: fail(f"{name} {r}: {os.path.basename(f)} differs")
+                continue
+            if name in TOL:
+                scale = np.nanmax(np.abs(x), axis=0, keepdims=True) if x.ndim == 2 else np.nanmax(np.abs(x))
+                bad = ~((np.abs(x - y) <= tolPost * scale + 1e-9) | (np.isnan(x) & np.isnan(y)))
+            else:
+                bad = ~(np.isclose(x, y, rtol=tolPost, atol=1e-9) | (np.isnan(x) & np.isnan(y)))
+            if bad.any(): fail(f"{name} {r}: {os.path.relpath(f, serial)} differs from serial at {int(bad.sum())} values")
+        print(f"PASS: {name} {r}: postProcessing as serial" if ok else "")
+sys.exit(0 if ok else 1)
+PYEOF
+
+# a parallel restart is the uninterrupted run (every processor's file, byte for byte)
+z="$work/zhou1999/np2"; r="$work/restart"
+cp -r "$z" "$r"
+rm -rf "$r"/processor*/0.4 "$r/0.4"
+sed -i 's/^startFrom .*/startFrom latestTime;/' "$r/system/controlDict"
+(cd "$r" && mpi 2 > log.restart 2>&1) || { tail -20 "$r/log.restart"; exit 1; }
+grep -q "Reading .*processor\*/0.2/particles.h5" "$r/log.restart" || { echo "FAIL: the restart did not read 0.2"; exit 1; }
+for n in 0 1; do
+    cmp "$z/processor$n/0.4/particles.h5" "$r/processor$n/0.4/particles.h5" \
+        || { echo "FAIL: restart of processor$n differs from the uninterrupted run"; exit 1; }
+done
+echo "PASS: parallel restart bitwise"
+
+# errors: a clear message, every process ends
+rc=0; (cd "$z" && timeout 60 mpirun --oversubscribe -np 3 "$BIN/twoPhaseSph" -parallel > log.np3 2>&1) || rc=$?
+[ "$rc" -ne 0 ] && grep -q "2 processor directories for 3 processes" "$z/log.np3" \
+    || { echo "FAIL: -np 3 on a case of 2 subdomains (exit $rc)"; cat "$z/log.np3"; exit 1; }
+rc=0; (cd "$work/zhou1999/serial" && timeout 60 mpirun --oversubscribe -np 2 "$BIN/twoPhaseSph" -parallel > log.np 2>&1) || rc=$?
+[ "$rc" -ne 0 ] && grep -q "0 processor directories for 2 processes" "$work/zhou1999/serial/log.np" \
+    || { echo "FAIL: -parallel on a case not decomposed (exit $rc)"; exit 1; }
+variant "$z" sphSchemes "particleSpacing 0.04; #remove boundary boundary { type dynamic; }"
+sed -i 's/^startFrom .*/startFrom startTime;/' "$z/system/controlDict"
+rc=0; (cd "$z" && timeout 60 mpirun --oversubscribe -np 2 "$BIN/twoPhaseSph" -parallel > log.dyn 2>&1) || rc=$?
+[ "$rc" -ne 0 ] && grep -q "boundary type dynamic is not available in a parallel run" "$z/log.dyn" \
+    || { echo "FAIL: dynamic boundary in parallel (exit $rc)"; cat "$z/log.dyn"; exit 1; }
+echo "PASS: errors"
+echo "parallel regression test passed"
