@@ -174,4 +174,27 @@ rc=0; (cd "$z" && timeout 60 mpirun --oversubscribe -np 2 "$BIN/twoPhaseSph" -pa
 [ "$rc" -ne 0 ] && grep -q "boundary type dynamic is not available in a parallel run" "$z/log.dyn" \
     || { echo "FAIL: dynamic boundary in parallel (exit $rc)"; cat "$z/log.dyn"; exit 1; }
 echo "PASS: errors"
+
+# the tutorial's Allrun -parallel (decompose, mpirun, reconstruct, plot.py): the serial -test's
+# validation row within 5 % but for the run's speed columns, and Allclean removes the processor
+# directories. Not closer: through the impact and the plunging jet (to t* = 6) the round-off of
+# the changed sum order grows (measured 2026-12-24: H2 RMS 0.0801 against 0.0815 H, to t* 8
+# 0.0593 against 0.0601 H, the guard's share 2.345e-4 against 2.331e-4, 14,225 against 14,222
+# steps, the other columns within 0.3 %)
+runTutorial damBreak/zhou1999 "$work/tutorialSerial" "-test"
+serialRow=$(tail -1 "$TUTORIAL/postProcessing/validation.dat")
+runTutorial damBreak/zhou1999 "$work/tutorialParallel" "-test -parallel"
+parallelRow=$(tail -1 "$TUTORIAL/postProcessing/validation.dat")
+[ -d "$TUTORIAL/processor1/1.484" ] || { echo "FAIL: Allrun -parallel wrote no processor1/1.484"; exit 1; }
+"$PY" - "$serialRow" "$parallelRow" <<'PYEOF'
+import sys, math
+a, b = sys.argv[1].split(), sys.argv[2].split()
+speed = {4, 5, 6}   # wallTime, particleStepsPerSecond, threads
+bad = [(i, x, y) for i, (x, y) in enumerate(zip(a, b)) if i not in speed and x != y
+       and not (x.replace(".", "").lstrip("-").isdigit() and math.isclose(float(x), float(y), rel_tol=0.05))]
+print("FAIL: Allrun -parallel's validation row differs from the serial one:", bad) if bad else \
+    print("PASS: Allrun -test -parallel: the serial run's validation row")
+sys.exit(1 if bad else 0)
+PYEOF
+checkAllclean
 echo "parallel regression test passed"
