@@ -37,7 +37,12 @@ work=${KEEP_WORK:-$(mktemp -d)}; [ -n "${KEEP_WORK:-}" ] || trap 'rm -rf "$work"
 BIN=$(cd "$BIN" && pwd -P)
 command -v mpirun > /dev/null || { echo "SKIP: no mpirun (Open MPI: etc/bootstrap installs it)"; exit 77; }
 if ! "$BIN/twoPhaseSph" -help | grep -q -- "-parallel"; then echo "FAIL: twoPhaseSph has no -parallel"; exit 1; fi
-export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMP_NUM_THREADS=1
+if "$BIN/twoPhaseSph" -parallel -case "$work" 2>&1 | grep -q "has no MPI"; then
+    echo "SKIP: this build has no MPI (cmake -DSPH_MPI=off, or no libopenmpi-dev at configure time)"; exit 77
+fi
+# processes that wait yield their core (ctest runs other tests beside this one: spinning, 3
+# processes beside a build on 2 cores ran 4 x slower)
+export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMP_NUM_THREADS=1 OMPI_MCA_mpi_yield_when_idle=1
 mpi() { local np=$1; shift; mpirun --oversubscribe -np "$np" "$BIN/twoPhaseSph" -parallel "$@"; }
 
 # setUp <name> <tutorial> <sphSchemes entries> <controlDict entries> <decomposeParDict body>

@@ -4,8 +4,9 @@
   The one pass over all particle pairs that gives every rate of a step:
   pairLoop<Kernel>(data, terms...) walks, for each particle a, its
   neighbours b within the kernel support (gather: a writes only its own
-  rates) and calls each selected term on each pair, in the order given.
-  The terms are the model: one struct per equation, in the file named after
+  rates) and calls each selected term on each pair, in the order given; a
+  parallel run's halo copies (layer SolverData::haloLayer) are neighbours
+  only, their rates are their own processes'. The terms are the model: one struct per equation, in the file named after
   its paper (the terms of a run are chosen in PairRates.H):
 
       WallPhaseStatesTerm            two-phase walls seen in a's phase
@@ -179,6 +180,7 @@ void pairLoop(SolverData& d, const Kernel& K, const Terms&... terms)
         const double* m = cd.p.m.data(); const double* c = cd.c.data(); const double* kk = cd.p.k.data();
         const std::int32_t* phase = cd.p.phase.data();
         const std::uint8_t* kind = cd.p.kind.data();
+        const std::int32_t* layer = cd.p.layer.data();
         double* ax = P.ax.data(); double* ay = P.ay.data();
         double* wax = d.wax.data(); double* way = d.way.data(); double* wpw = d.wpw.data();
         const CellList& cells = cd.cells;
@@ -224,7 +226,10 @@ void pairLoop(SolverData& d, const Kernel& K, const Terms&... terms)
         {
             const PairParticle A{a, x[a], y[a], u[a], v[a], rho[a], p[a], c[a], kk[a], phase[a]};
             if (isFluidKind(kind[a]))
-                sum(A, std::false_type{});
+            {
+                // a parallel run's halo copy: its rates are its own rank's (ParticleExchange.H)
+                if (layer[a] != SolverData::haloLayer) sum(A, std::false_type{});
+            }
             else if constexpr (anyOnWalls)
                 sum(A, std::true_type{});
             else   // wall particles keep ax, ay: their prescribed acceleration (PrescribedMotion)
