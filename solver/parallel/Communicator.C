@@ -76,6 +76,17 @@ const Communicator& Communicator::world()
     return c;
 }
 
+int Communicator::localSize() const
+{
+    if (!mpi_) return 1;
+    MPI_Comm node;
+    check(MPI_Comm_split_type(MPI_COMM_WORLD, MPI_COMM_TYPE_SHARED, rank_, MPI_INFO_NULL, &node), "MPI_Comm_split_type");
+    int n = 1;
+    MPI_Comm_size(node, &n);
+    MPI_Comm_free(&node);
+    return n;
+}
+
 double Communicator::minAll(double v) const
 {
     if (!mpi_) return v;
@@ -226,6 +237,7 @@ const Communicator& Communicator::world()
     throw FatalError("-parallel: this build of twoPhaseSph has no MPI");
 }
 
+int Communicator::localSize() const { return 1; }
 double Communicator::minAll(double v) const { return v; }
 double Communicator::maxAll(double v) const { return v; }
 double Communicator::sumAll(double v) const { return v; }

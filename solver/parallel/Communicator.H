@@ -43,6 +43,8 @@ public:
     int size() const { return size_; }
     bool parallel() const { return size_ > 1 || mpi_; }
     bool master() const { return rank_ == 0; }
+    //- The processes on this machine (node): MPI_COMM_TYPE_SHARED's size; 1 when serial
+    int localSize() const;
 
     double minAll(double v) const;
     double maxAll(double v) const;

@@ -196,7 +196,7 @@ Decomposition Decomposition::fromDict(const Dictionary& d, const std::vector<dou
     // the Coeffs of OpenFOAM's other methods may stand in a template dictionary
     d.checkKeys({"numberOfSubdomains", "method", "coeffs", "simpleCoeffs", "hierarchicalCoeffs", "rcbCoeffs",
                  "manualCoeffs", "scotchCoeffs", "metisCoeffs", "kahipCoeffs", "multiLevelCoeffs",
-                 "structuredCoeffs", "distributed", "roots"});
+                 "structuredCoeffs", "distributed", "roots", "rebalanceInterval", "maxImbalance"});
     if (d.found("distributed") && d.get<bool>("distributed"))
         d.fatal("distributed", "distributed roots are not supported: every processor directory is in the case");
     const std::size_t nProc = static_cast<std::size_t>(d.getInRange<int>("numberOfSubdomains", 1, 1 << 20));

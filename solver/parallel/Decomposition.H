@@ -27,6 +27,12 @@
                 half its share of processors (N1 = N/2, N2 = N - N1), and so
                 on: balanced for any N (no n needed).
 
+  Re-balancing during a parallel run (SphSolver; both optional):
+
+      rebalanceInterval   100;    // steps between checks (0, the default: never)
+      maxImbalance        1.2;    // cut again when the most fluid particles of a
+                                  // processor exceed this times the mean
+
   Counted (balanced): the fluid particles, whose pair sums are 76-82 % of a
   step (README "Speed"); wall and body particles follow the boxes. A cut
   lies midway between two distinct particle coordinates: a row of a lattice

@@ -18,6 +18,7 @@
 #include <algorithm>
 #include <chrono>
 #include <csignal>
+#include <cstdlib>
 #include <cmath>
 #include <cstdio>
 #include <iomanip>
@@ -419,6 +420,12 @@ int runCase(const ArgList& args, const Communicator& comm)
 {
     const auto& caseDir = args.caseDir();
     if (args.found("threads")) omp_set_num_threads(std::max(1, args.getOrDefault<int>("threads", 1)));
+    else if (comm.parallel() && !std::getenv("OMP_NUM_THREADS"))
+    {
+        // the machine's cores shared by its processes (OpenMP would give each all of them:
+        // 3 processes x 2 threads on 2 cores ran 40 x slower, measured)
+        omp_set_num_threads(std::max(1, omp_get_num_procs() / comm.localSize()));
+    }
     logToStdout(true);   // no data on stdout: the log goes there (twoPhaseSph > log)
     if (!comm.master()) Info.rdbuf(nullptr);   // one log: rank 0's
     printBanner(args.executable(), args);

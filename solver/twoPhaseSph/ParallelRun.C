@@ -1,6 +1,7 @@
 #include "ParallelRun.H"
 
 #include "DecomposedState.H"
+#include "Dictionary.H"
 #include "Error.H"
 #include "Log.H"
 #include "ParticleBuffer.H"
@@ -78,7 +79,19 @@ SphSolver startParallelSolver(const std::filesystem::path& caseDir, const Contro
     const std::size_t nGlobal = static_cast<std::size_t>(comm.sumAll(static_cast<std::int64_t>(mine.size())));
     Info << "Reading " << (caseDir / "processor*" / tn / "particles.h5").string() << ": " << nGlobal
          << " particles on " << comm.size() << " processors, time " << info.time << ", step " << info.step << "\n";
-    const SphParallel par{&comm, std::move(dec), nGlobal};
+    SphParallel par{&comm, std::move(dec), nGlobal, Dictionary{}, 0, 1.2};
+    const auto dictFile = caseDir / "system" / "decomposeParDict";
+    if (std::filesystem::exists(dictFile))
+    {
+        par.decomposeDict = Dictionary::read(dictFile);
+        par.rebalanceInterval = par.decomposeDict.getOrDefaultInRange<int>("rebalanceInterval", 0, 0, 1 << 30);
+        par.maxImbalance = par.decomposeDict.getOrDefaultInRange<double>("maxImbalance", 1.2, 1.0, 1e6);
+        if (par.decomposeDict.getOrDefault<int>("numberOfSubdomains", comm.size()) != comm.size())
+            par.decomposeDict.fatal("numberOfSubdomains", "the case is decomposed for " + std::to_string(comm.size())
+                                    + " processes: re-balancing cuts for as many (decomposeParticles -force)");
+    }
+    else if (comm.master())
+        warning(dictFile.string() + ": missing, so the run keeps its subdomains (no re-balancing)");
     try
     {
         return SphSolver::fromCase(caseDir, std::move(p), std::move(info), &par);

@@ -26,6 +26,7 @@
 #   - postProcessing/ (probes, gauges, energy, extremes, forces) of rank 0 the serial run's
 #     files: the same numbers within 1e-6 relative plus 1e-9 (the two-phase run: 1e-2 of each
 #     column's largest value);
+#   - a run that re-balances (cuts its boxes again as the column collapses) bitwise the others;
 #   - a parallel restart (startFrom latestTime) bitwise the uninterrupted run's files
 #     (cmp of every processor's state);
 #   - errors: a process count that does not fit the decomposition, a case not decomposed,
@@ -83,6 +84,18 @@ runAll() {
 setUp zhou1999 damBreak/zhou1999 "particleSpacing 0.04;" "endTime 0.4; writeInterval 0.2;" \
     "numberOfSubdomains 2; method rcb;"
 runAll zhou1999 1 2 3
+# re-balancing (decomposeParDict rebalanceInterval, maxImbalance): the boxes cut again as the
+# column collapses, and still the particles of the run on one process, bitwise
+rb="$work/zhou1999/np2rebalanced"
+cp -r "$work/zhou1999/serial" "$rb"
+"$BIN/listTimes" -case "$rb" -rm > /dev/null 2>&1    # the serial run's times (startFrom latestTime)
+rm -rf "$rb/postProcessing"
+printf 'numberOfSubdomains 2;\nmethod rcb;\nrebalanceInterval 50;\nmaxImbalance 1.05;\n' > "$rb/system/decomposeParDict"
+"$BIN/decomposeParticles" -case "$rb" > "$rb/log.decomposeParticles" 2>&1 || { cat "$rb/log.decomposeParticles"; exit 1; }
+(cd "$rb" && mpi 2 > log.twoPhaseSph 2>&1) || { tail -20 "$rb/log.twoPhaseSph"; exit 1; }
+"$BIN/reconstructParticles" -case "$rb" > /dev/null 2>&1
+grep -q "^Rebalanced at step" "$rb/log.twoPhaseSph" || { echo "FAIL: no re-balancing in $rb"; tail "$rb/log.twoPhaseSph"; exit 1; }
+echo "zhou1999 re-balanced $(grep -c '^Rebalanced' "$rb/log.twoPhaseSph") times"
 setUp tank hydrostatic/tank "particleSpacing 0.04;" "endTime 0.5; writeInterval 0.25;" \
     "numberOfSubdomains 4; method hierarchical; hierarchicalCoeffs { n (2 2); }"
 runAll tank 4

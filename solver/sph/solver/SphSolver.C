@@ -24,6 +24,9 @@ SphSolver::SphSolver(ParticleSet particles, StateInfo info, SphSchemes schemes,
         d_.nGlobal = parallel->nGlobal;
         d_.canonicalOrder = true;   // the same sums in the same order on any decomposition
         decomposition_ = parallel->decomposition;
+        decomposeDict_ = parallel->decomposeDict;
+        rebalanceInterval_ = parallel->rebalanceInterval;
+        maxImbalance_ = parallel->maxImbalance;
     }
     d_.p = std::move(particles);
     d_.info = std::move(info);
@@ -103,6 +106,35 @@ void SphSolver::startParallel()
                            "continuity): use pressureInterpolation, Adami2012 or mDBC");
     haloDepth_ = d_.schemes.support() + models_.boundary->fluidReach(d_);
     exchange();
+}
+
+double SphSolver::imbalance() const
+{
+    if (!d_.comm) return 1.0;
+    const double own = static_cast<double>(d_.nFluid);
+    const double mean = d_.comm->sumAll(own) / d_.comm->size();
+    return mean > 0 ? d_.comm->maxAll(own) / mean : 1.0;
+}
+
+void SphSolver::rebalance()
+{
+    if (!d_.comm || rebalanceInterval_ <= 0 || d_.info.step % rebalanceInterval_ != 0) return;
+    const double before = imbalance();
+    if (!(before > maxImbalance_)) return;
+    ByteBuffer mine;
+    for (std::size_t i = 0; i < d_.p.size(); ++i)
+        if (d_.p.isFluid(i) && !d_.isHalo(i)) { pack(mine, d_.p.x[i]); pack(mine, d_.p.y[i]); }
+    std::vector<double> x, y;
+    for (const auto& b : d_.comm->allGather(mine))
+        for (std::size_t at = 0; at < b.size();)
+        {
+            x.push_back(unpack<double>(b, at));
+            y.push_back(unpack<double>(b, at));
+        }
+    decomposition_ = Decomposition::fromDict(decomposeDict_, x, y);
+    exchange();
+    Info << "Rebalanced at step " << d_.info.step << ": the most fluid particles of a process "
+         << before << " x the mean, now " << imbalance() << "\n";
 }
 
 void SphSolver::exchange()
@@ -426,6 +458,7 @@ void SphSolver::integrate(double dt)
 void SphSolver::postSolve()
 {
     exchange();   // a parallel run's particles of level n + 1: migrated, halos renewed
+    rebalance();
     if (!models_.reinit->due(d_.info.step)) return;
     // cell lists refer to the positions of level n; the particles have
     // moved by at most ~0.3 h since, so rebuild for an exact support.

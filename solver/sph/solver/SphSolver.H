@@ -56,12 +56,20 @@ struct SphParallel
     const Communicator* comm = nullptr;
     Decomposition decomposition;
     std::size_t nGlobal = 0;
+    //- system/decomposeParDict: cut again (Decomposition::fromDict) every
+    //  rebalanceInterval steps when the imbalance exceeds maxImbalance (0: never)
+    Dictionary decomposeDict;
+    int rebalanceInterval = 0;
+    double maxImbalance = 1.2;
 };
 
 class SphSolver
 {
     SolverData d_;
     std::optional<Decomposition> decomposition_;   //!< a parallel run's boxes
+    Dictionary decomposeDict_;                     //!< the method to cut them again with
+    int rebalanceInterval_ = 0;
+    double maxImbalance_ = 1.2;
     double haloDepth_ = 0.0;                       //!< support + the boundary's fluid reach
     SphModels models_;   //!< the models of system/sphSchemes
     std::vector<double> kNext_;   //!< the switch's k^{n+1}, swapped with the particles' k
@@ -85,6 +93,10 @@ class SphSolver
     void exchange();
     //- A parallel run's checks and first exchange (end of the constructor)
     void startParallel();
+    //- Every rebalanceInterval steps: the boxes cut again at the fluid's positions
+    //  (every process the same cut from every process's positions) when the most
+    //  fluid particles of a process exceed maxImbalance x the mean
+    void rebalance();
 
 public:
     //- parallel: this rank's fluid particles and every wall and body particle
@@ -122,6 +134,8 @@ public:
     //- A parallel run's boxes (nullptr: serial)
     const Decomposition* decomposition() const { return decomposition_ ? &*decomposition_ : nullptr; }
     double haloDepth() const { return haloDepth_; }
+    //- The most fluid particles of a process over the mean (1 when serial; collective)
+    double imbalance() const;
     void preSolve();
     void boundaryPressure();
     void forces();
