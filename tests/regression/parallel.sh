@@ -6,9 +6,12 @@
 #                 front half way to the wall), rcb: the column is cut in x, particles
 #                 migrate across the cut as it collapses;
 #   tank          hydrostatic/tank, pressureInterpolation (eq. 15, the widest halo), dx 0.04,
-#                 0.5 s, hierarchical (2 2) for -np 4 (a corner where four boxes meet);
+#                 0.5 s, hierarchical in y slabs on 1-3 processes and (2 2) on 4 (a corner
+#                 where four boxes meet);
 #   roll          sloshing/chen2013Roll, a rolling tank (walls moving with the prescribed
-#                 motion), dx 0.02, 0.5 s, simple (n (3 1));
+#                 motion), dx 0.02, 0.5 s, simple (n (N 1)) on 1-3;
+#   wedge         wedgeEntry/zhao1996 ./Allrun -test and -test -parallel on 2 and 3 processes:
+#                 a wedge at constant speed, one falling freely, in water and in water and air;
 #   twoPhase      damBreak/zhou1999TwoPhase, water and air (Riemann interface, the air's
 #                 density by summation), dx 0.04, 0.1 s, rcb.
 # Checked, with why:
@@ -46,32 +49,35 @@ fi
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMP_NUM_THREADS=1 OMPI_MCA_mpi_yield_when_idle=1
 mpi() { local np=$1; shift; mpirun --oversubscribe -np "$np" "$BIN/twoPhaseSph" -parallel "$@"; }
 
-# setUp <name> <tutorial> <sphSchemes entries> <controlDict entries> <decomposeParDict body>
+# setUp <name> <tutorial> <sphSchemes entries> <controlDict entries> <decomposeParDict body, NP
+# standing for the process count>
 setUp() {
-    local c="$work/$1/serial"
+    local c="$work/$1/seed"      # seeded, never run: the runs are copies of it
     prepareCase "$2" "$c"
     variant "$c" sphSchemes "$3"
     variant "$c" controlDict "$4 writeVTK no;"
     rm -f "$c/constant/motionProperties.variant"
     printf 'FoamFile { version 2.0; format ascii; class dictionary; object decomposeParDict; }\n%s\n' "$5" \
-        > "$c/system/decomposeParDict"
+        > "$c/system/decomposeParDict.template"
     for app in seedParticles makeBoundaryParticles; do
         "$BIN/$app" -case "$c" > "$c/log.$app" 2>&1 || { tail -20 "$c/log.$app"; exit 1; }
     done
 }
 
-# runAll <name> <process counts...>: the serial run and one parallel run per count
+# runAll <name> <process counts...>: the serial run (once) and one parallel run per count
 runAll() {
     local name=$1; shift
     local s="$work/$name/serial"
     for np in "$@"; do
         local p="$work/$name/np$np"
-        cp -r "$s" "$p"
-        sed -i "s/numberOfSubdomains [0-9]*;/numberOfSubdomains $np;/" "$p/system/decomposeParDict"
-        [ "$np" -gt 1 ] || echo "numberOfSubdomains 1; method rcb;" > "$p/system/decomposeParDict"
+        cp -r "$work/$name/seed" "$p"
+        sed "s/NP/$np/g" "$p/system/decomposeParDict.template" > "$p/system/decomposeParDict"
         "$BIN/decomposeParticles" -case "$p" > "$p/log.decomposeParticles" 2>&1 || { cat "$p/log.decomposeParticles"; exit 1; }
     done
-    "$BIN/twoPhaseSph" -case "$s" > "$s/log.twoPhaseSph" 2>&1 || { tail -20 "$s/log.twoPhaseSph"; exit 1; }
+    if [ ! -d "$s" ]; then
+        cp -r "$work/$name/seed" "$s"
+        "$BIN/twoPhaseSph" -case "$s" > "$s/log.twoPhaseSph" 2>&1 || { tail -20 "$s/log.twoPhaseSph"; exit 1; }
+    fi
     for np in "$@"; do
         local p="$work/$name/np$np"
         (cd "$p" && mpi "$np" > log.twoPhaseSph 2>&1) || { echo "FAIL: $name -np $np"; tail -20 "$p/log.twoPhaseSph"; exit 1; }
@@ -82,14 +88,12 @@ runAll() {
 }
 
 setUp zhou1999 damBreak/zhou1999 "particleSpacing 0.04;" "endTime 0.4; writeInterval 0.2;" \
-    "numberOfSubdomains 2; method rcb;"
+    "numberOfSubdomains NP; method rcb;"
 runAll zhou1999 1 2 3
 # re-balancing (decomposeParDict rebalanceInterval, maxImbalance): the boxes cut again as the
 # column collapses, and still the particles of the run on one process, bitwise
 rb="$work/zhou1999/np2rebalanced"
-cp -r "$work/zhou1999/serial" "$rb"
-"$BIN/listTimes" -case "$rb" -rm > /dev/null 2>&1    # the serial run's times (startFrom latestTime)
-rm -rf "$rb/postProcessing"
+cp -r "$work/zhou1999/seed" "$rb"
 printf 'numberOfSubdomains 2;\nmethod rcb;\nrebalanceInterval 50;\nmaxImbalance 1.05;\n' > "$rb/system/decomposeParDict"
 "$BIN/decomposeParticles" -case "$rb" > "$rb/log.decomposeParticles" 2>&1 || { cat "$rb/log.decomposeParticles"; exit 1; }
 (cd "$rb" && mpi 2 > log.twoPhaseSph 2>&1) || { tail -20 "$rb/log.twoPhaseSph"; exit 1; }
@@ -97,13 +101,16 @@ printf 'numberOfSubdomains 2;\nmethod rcb;\nrebalanceInterval 50;\nmaxImbalance 
 grep -q "^Rebalanced at step" "$rb/log.twoPhaseSph" || { echo "FAIL: no re-balancing in $rb"; tail "$rb/log.twoPhaseSph"; exit 1; }
 echo "zhou1999 re-balanced $(grep -c '^Rebalanced' "$rb/log.twoPhaseSph") times"
 setUp tank hydrostatic/tank "particleSpacing 0.04;" "endTime 0.5; writeInterval 0.25;" \
-    "numberOfSubdomains 4; method hierarchical; hierarchicalCoeffs { n (2 2); }"
+    "numberOfSubdomains NP; method hierarchical; hierarchicalCoeffs { n (1 NP); order yx; }"
+runAll tank 1 2 3
+sed -i "s/numberOfSubdomains NP;.*/numberOfSubdomains 4; method hierarchical; hierarchicalCoeffs { n (2 2); }/" \
+    "$work/tank/seed/system/decomposeParDict.template"
 runAll tank 4
 setUp roll sloshing/chen2013Roll "particleSpacing 0.02;" "endTime 0.5; writeInterval 0.25;" \
-    "numberOfSubdomains 3; method simple; simpleCoeffs { n (3 1); }"
-runAll roll 1 3
+    "numberOfSubdomains NP; method simple; simpleCoeffs { n (NP 1); }"
+runAll roll 1 2 3
 setUp twoPhase damBreak/zhou1999TwoPhase "particleSpacing 0.04;" "endTime 0.1; writeInterval 0.05;" \
-    "numberOfSubdomains 2; method rcb;"
+    "numberOfSubdomains NP; method rcb;"
 runAll twoPhase 1 2
 
 "$PY" - "$work" <<'PYEOF'
@@ -183,8 +190,8 @@ echo "PASS: parallel restart bitwise"
 rc=0; (cd "$z" && timeout 60 mpirun --oversubscribe -np 3 "$BIN/twoPhaseSph" -parallel > log.np3 2>&1) || rc=$?
 [ "$rc" -ne 0 ] && grep -q "2 processor directories for 3 processes" "$z/log.np3" \
     || { echo "FAIL: -np 3 on a case of 2 subdomains (exit $rc)"; cat "$z/log.np3"; exit 1; }
-rc=0; (cd "$work/zhou1999/serial" && timeout 60 mpirun --oversubscribe -np 2 "$BIN/twoPhaseSph" -parallel > log.np 2>&1) || rc=$?
-[ "$rc" -ne 0 ] && grep -q "0 processor directories for 2 processes" "$work/zhou1999/serial/log.np" \
+rc=0; (cd "$work/zhou1999/seed" && timeout 60 mpirun --oversubscribe -np 2 "$BIN/twoPhaseSph" -parallel > log.np 2>&1) || rc=$?
+[ "$rc" -ne 0 ] && grep -q "0 processor directories for 2 processes" "$work/zhou1999/seed/log.np" \
     || { echo "FAIL: -parallel on a case not decomposed (exit $rc)"; exit 1; }
 variant "$z" sphSchemes "particleSpacing 0.04; #remove boundary boundary { type dynamic; }"
 sed -i 's/^startFrom .*/startFrom startTime;/' "$z/system/controlDict"
@@ -215,4 +222,41 @@ print("FAIL: Allrun -parallel's validation row differs from the serial one:", ba
 sys.exit(1 if bad else 0)
 PYEOF
 checkAllclean
+
+# the wedges (zhao1996 -test: constant speed, falling freely in water, and in water and air) on
+# 2 and 3 processes against the serial runs: validation rows within 1e-3 but for the speed
+# columns (measured on 2: the same to the printed digits; the free fall's loads are summed in
+# another order)
+runTutorial wedgeEntry/zhao1996 "$work/wedgeSerial" "-test"
+cp "$TUTORIAL/postProcessing/validation.dat" "$work/wedgeSerial.dat"
+runTutorial wedgeEntry/zhao1996 "$work/wedgeParallel" "-test -parallel"
+cp "$TUTORIAL/postProcessing/validation.dat" "$work/wedge2.dat"
+"$TUTORIAL/Allclean" > /dev/null
+sed -i "s/^numberOfSubdomains .*/numberOfSubdomains  3;/" "$TUTORIAL/system/decomposeParDict"
+(cd "$TUTORIAL" && SPH_BIN="$BIN" SPH_PYTHON="$PY" ./Allrun -test -parallel > "$work/log.wedge3" 2>&1) \
+    || { tail -20 "$work/log.wedge3"; exit 1; }
+cp "$TUTORIAL/postProcessing/validation.dat" "$work/wedge3.dat"
+"$PY" - "$work/wedgeSerial.dat" "$work/wedge2.dat" "$work/wedge3.dat" <<'PYEOF'
+import sys, math
+rows = [[l.split() for l in open(f) if not l.startswith("#")] for f in sys.argv[1:]]
+speed = {4, 5, 6}   # wallTime, particleStepsPerSecond, threads
+ok = True
+for name, par in zip(("2", "3"), rows[1:]):
+    worst = 0.0
+    for a, b in zip(rows[0], par):
+        for i, (x, y) in enumerate(zip(a, b)):
+            if i in speed or x == y: continue
+            try: fx, fy = float(x), float(y)
+            except ValueError: ok = False; print("FAIL:", a[0], "column", i, x, y); continue
+            if math.isnan(fx) and math.isnan(fy): continue
+            d = abs(fx - fy) / max(abs(fx), 1e-300); worst = max(worst, d)
+            if d > 1e-3: ok = False; print(f"FAIL: {a[0]} on {name} processes, column {i}: {y} against {x}")
+    if len(par) != len(rows[0]): ok = False; print(f"FAIL: {len(par)} rows on {name} processes")
+    print(f"PASS: zhao1996 -test on {name} processes: the serial rows within {worst:.1e}" if ok else "")
+sys.exit(0 if ok else 1)
+PYEOF
+"$SRC/tests/benchmark/plotBalance" -output "$work/balance.png" "2=$work/zhou1999/np2" "3=$work/zhou1999/np3" \
+    "rebalanced=$rb" > "$work/log.plotBalance" || { cat "$work/log.plotBalance"; exit 1; }
+[ -s "$work/balance.png" ] && grep -q "rebalanced: worst max/mean" "$work/log.plotBalance" \
+    || { echo "FAIL: tests/benchmark/plotBalance"; exit 1; }
 echo "parallel regression test passed"

@@ -179,8 +179,7 @@ void pairLoop(SolverData& d, const Kernel& K, const Terms&... terms)
         const double* rho = cd.rhon.data(); const double* p = cd.p.p.data();
         const double* m = cd.p.m.data(); const double* c = cd.c.data(); const double* kk = cd.p.k.data();
         const std::int32_t* phase = cd.p.phase.data();
-        const std::uint8_t* kind = cd.p.kind.data();
-        const std::int32_t* layer = cd.p.layer.data();
+        const std::uint8_t* kind = cd.p.kind.data(); const std::int32_t* layer = cd.p.layer.data();
         double* ax = P.ax.data(); double* ay = P.ay.data();
         double* wax = d.wax.data(); double* way = d.way.data(); double* wpw = d.wpw.data();
         const CellList& cells = cd.cells;
@@ -212,11 +211,8 @@ void pairLoop(SolverData& d, const Kernel& K, const Terms&... terms)
             });
             if constexpr (!Wall)
             {
-                ax[a] = s.ax + gx;
-                ay[a] = s.ay + gy;
-                wax[a] = s.wx;
-                way[a] = s.wy;
-                wpw[a] = s.wp;
+                ax[a] = s.ax + gx; ay[a] = s.ay + gy;
+                wax[a] = s.wx; way[a] = s.wy; wpw[a] = s.wp;
             }
             pairLoopDetail::finish<Wall>(tt, locals, A, Seq{});
         };
@@ -227,8 +223,7 @@ void pairLoop(SolverData& d, const Kernel& K, const Terms&... terms)
             const PairParticle A{a, x[a], y[a], u[a], v[a], rho[a], p[a], c[a], kk[a], phase[a]};
             if (isFluidKind(kind[a]))
             {
-                // a parallel run's halo copy: its rates are its own rank's (ParticleExchange.H)
-                if (layer[a] != SolverData::haloLayer) sum(A, std::false_type{});
+                if (layer[a] != SolverData::haloLayer) sum(A, std::false_type{});   // a halo's are its process's
             }
             else if constexpr (anyOnWalls)
                 sum(A, std::true_type{});
