@@ -4,7 +4,8 @@
 # -parallel (oversubscribed: this machine has 2 cores), reconstructParticles, on
 #   zhou1999      the dam break, mDBC + mirrorVelocity, dx 0.04, to 0.4 s (t* 1.6, the
 #                 front half way to the wall), rcb: the column is cut in x, particles
-#                 migrate across the cut as it collapses;
+#                 migrate across the cut as it collapses; re-balanced; and with the dynamic
+#                 boundary (walls that integrate their own density), to 0.3 s;
 #   tank          hydrostatic/tank, pressureInterpolation (eq. 15, the widest halo), dx 0.04,
 #                 0.5 s, hierarchical in y slabs on 1-3 processes and (2 2) on 4 (a corner
 #                 where four boxes meet);
@@ -32,8 +33,7 @@
 #   - a run that re-balances (cuts its boxes again as the column collapses) bitwise the others;
 #   - a parallel restart (startFrom latestTime) bitwise the uninterrupted run's files
 #     (cmp of every processor's state);
-#   - errors: a process count that does not fit the decomposition, a case not decomposed,
-#     the dynamic boundary (not available in parallel yet).
+#   - errors: a process count that does not fit the decomposition, a case not decomposed.
 # Usage: bash parallel.sh <binDir> <sourceDir>; exit 77 (skipped) in a build without MPI.
 set -euo pipefail
 . "$2/tests/lib/regressionFunctions"
@@ -100,6 +100,11 @@ printf 'numberOfSubdomains 2;\nmethod rcb;\nrebalanceInterval 50;\nmaxImbalance 
 "$BIN/reconstructParticles" -case "$rb" > /dev/null 2>&1
 grep -q "^Rebalanced at step" "$rb/log.twoPhaseSph" || { echo "FAIL: no re-balancing in $rb"; tail "$rb/log.twoPhaseSph"; exit 1; }
 echo "zhou1999 re-balanced $(grep -c '^Rebalanced' "$rb/log.twoPhaseSph") times"
+# the dynamic boundary: its walls integrate their own density (each wall's from the process
+# whose box holds it, SphSolver::syncWallDensities)
+setUp dynamic damBreak/zhou1999 "particleSpacing 0.04; #remove boundary boundary { type dynamic; }" \
+    "endTime 0.3; writeInterval 0.15;" "numberOfSubdomains NP; method rcb;"
+runAll dynamic 1 2
 setUp tank hydrostatic/tank "particleSpacing 0.04;" "endTime 0.5; writeInterval 0.25;" \
     "numberOfSubdomains NP; method hierarchical; hierarchicalCoeffs { n (1 NP); order yx; }"
 runAll tank 1 2 3
@@ -193,11 +198,6 @@ rc=0; (cd "$z" && timeout 60 mpirun --oversubscribe -np 3 "$BIN/twoPhaseSph" -pa
 rc=0; (cd "$work/zhou1999/seed" && timeout 60 mpirun --oversubscribe -np 2 "$BIN/twoPhaseSph" -parallel > log.np 2>&1) || rc=$?
 [ "$rc" -ne 0 ] && grep -q "0 processor directories for 2 processes" "$work/zhou1999/seed/log.np" \
     || { echo "FAIL: -parallel on a case not decomposed (exit $rc)"; exit 1; }
-variant "$z" sphSchemes "particleSpacing 0.04; #remove boundary boundary { type dynamic; }"
-sed -i 's/^startFrom .*/startFrom startTime;/' "$z/system/controlDict"
-rc=0; (cd "$z" && timeout 60 mpirun --oversubscribe -np 2 "$BIN/twoPhaseSph" -parallel > log.dyn 2>&1) || rc=$?
-[ "$rc" -ne 0 ] && grep -q "boundary type dynamic is not available in a parallel run" "$z/log.dyn" \
-    || { echo "FAIL: dynamic boundary in parallel (exit $rc)"; cat "$z/log.dyn"; exit 1; }
 echo "PASS: errors"
 
 # the tutorial's Allrun -parallel (decompose, mpirun, reconstruct, plot.py): the serial -test's

@@ -98,14 +98,31 @@ SphSolver::SphSolver(ParticleSet particles, StateInfo info, SphSchemes schemes,
 
 void SphSolver::startParallel()
 {
-    // walls that integrate their density (dynamic) would need their state kept alike on
-    // every rank; the other treatments recompute theirs from the fluid every step
-    if (models_.boundary->wallsIntegrateDensity())
-        throw FatalError("system/sphSchemes: boundary type " + models_.boundary->name()
-                         + " is not available in a parallel run yet (its wall particles follow their own "
-                           "continuity): use pressureInterpolation, Adami2012 or mDBC");
     haloDepth_ = d_.schemes.support() + models_.boundary->fluidReach(d_);
     exchange();
+}
+
+void SphSolver::syncWallDensities()
+{
+    // walls that integrate their own density (dynamic): every process has them all, but only
+    // the walls in its box see all their fluid neighbours; their densities and rates go to the
+    // other processes (the other treatments recompute the walls from the fluid every step)
+    const auto& P = d_.p;
+    const Subdomain& box = (*decomposition_)[static_cast<std::size_t>(d_.comm->rank())];
+    ByteBuffer mine;
+    for (std::size_t i = 0; i < P.size(); ++i)
+        if (!P.isFluid(i) && box.contains(P.x[i], P.y[i]))
+        {
+            pack(mine, P.id[i]); pack(mine, P.rho[i]); pack(mine, P.drho[i]);
+        }
+    for (const auto& b : d_.comm->allGather(mine))
+        for (std::size_t at = 0; at < b.size();)
+        {
+            const auto id = static_cast<std::size_t>(unpack<std::int64_t>(b, at));
+            const auto i = static_cast<std::size_t>(d_.indexOfId[id]);
+            d_.p.rho[i] = unpack<double>(b, at);
+            d_.p.drho[i] = unpack<double>(b, at);
+        }
 }
 
 double SphSolver::imbalance() const
@@ -148,6 +165,7 @@ void SphSolver::exchange()
     kNext_.assign(n, 1.0);
     d_.loadShare.assign(n * d_.nLoadSlots * bodyLoad::size, 0.0);
     updateParticleIndex(d_);
+    if (models_.boundary->wallsIntegrateDensity()) syncWallDensities();
 }
 
 SphSolver SphSolver::fromCase(const std::filesystem::path& caseDir, ParticleSet p, StateInfo info,

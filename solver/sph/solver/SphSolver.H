@@ -91,8 +91,11 @@ class SphSolver
     void checkDivergence(double dt) const;
     //- A parallel run: migrate, renew the halos, resize the per-particle scratch
     void exchange();
-    //- A parallel run's checks and first exchange (end of the constructor)
+    //- A parallel run's first exchange (end of the constructor)
     void startParallel();
+    //- A parallel run with walls that follow their own continuity (dynamic): each wall's
+    //  density and rate from the process whose box holds it
+    void syncWallDensities();
     //- Every rebalanceInterval steps: the boxes cut again at the fluid's positions
     //  (every process the same cut from every process's positions) when the most
     //  fluid particles of a process exceed maxImbalance x the mean
