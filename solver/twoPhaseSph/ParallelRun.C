@@ -57,7 +57,9 @@ SphSolver startParallelSolver(const std::filesystem::path& caseDir, const Contro
     ParticleSet mine;
     StateInfo info;
     readState(file, mine, info);
-    validateState(file, mine, info);
+    // a processor may hold no particle (its box emptied in the run that wrote the state);
+    // the others' files check the scalar state then
+    if (mine.size() > 0) validateState(file, mine, info);
     if (info.processor != comm.rank() || info.subdomains.size() != 4 * static_cast<std::size_t>(comm.size()))
         throw FatalError(file.string() + ": not processor " + std::to_string(comm.rank()) + " of "
                          + std::to_string(comm.size()) + " (attributes 'processor', 'nProcessors')");

@@ -10,7 +10,9 @@
 #                 0.5 s, hierarchical in y slabs on 1-3 processes and (2 2) on 4 (a corner
 #                 where four boxes meet);
 #   roll          sloshing/chen2013Roll, a rolling tank (walls moving with the prescribed
-#                 motion), dx 0.02, 0.5 s, simple (n (N 1)) on 1-3;
+#                 motion), dx 0.02, 0.5 s, simple (n (N 1)) on 1-3; and on 3 with processor 2's
+#                 particles moved into processor 1's file (one starts empty, the others hold
+#                 particles outside their box);
 #   wedge         wedgeEntry/zhao1996 ./Allrun -test and -test -parallel on 2 and 3 processes:
 #                 a wedge at constant speed, one falling freely, in water and in water and air;
 #   twoPhase      damBreak/zhou1999TwoPhase, water and air (Riemann interface, the air's
@@ -114,6 +116,24 @@ runAll tank 4
 setUp roll sloshing/chen2013Roll "particleSpacing 0.02;" "endTime 0.5; writeInterval 0.25;" \
     "numberOfSubdomains NP; method simple; simpleCoeffs { n (NP 1); }"
 runAll roll 1 2 3
+# a processor that starts empty, its particles in another processor's file (outside that one's
+# box): they migrate at the start, and the run is the others' bitwise (cells in id order)
+e="$work/roll/np3empty"
+cp -r "$work/roll/seed" "$e"
+sed "s/NP/3/g" "$e/system/decomposeParDict.template" > "$e/system/decomposeParDict"
+"$BIN/decomposeParticles" -case "$e" > "$e/log.decomposeParticles" 2>&1 || { cat "$e/log.decomposeParticles"; exit 1; }
+"$PY" - "$e" <<'PYEOF'
+import sys, h5py, numpy as np
+a, b = (h5py.File(f"{sys.argv[1]}/processor{n}/0/particles.h5", "r+") for n in (1, 2))
+n = int(a.attrs["nParticles"]) + int(b.attrs["nParticles"])
+for k in list(a["particles"]):
+    v = np.concatenate([a["particles"][k][:], b["particles"][k][:]])
+    del a["particles"][k]; a["particles"][k] = v
+    e = b["particles"][k][:0]; del b["particles"][k]; b["particles"][k] = e
+a.attrs["nParticles"] = np.int64(n); b.attrs["nParticles"] = np.int64(0)
+PYEOF
+(cd "$e" && mpi 3 > log.twoPhaseSph 2>&1) || { echo "FAIL: a processor that starts empty"; tail -20 "$e/log.twoPhaseSph"; exit 1; }
+"$BIN/reconstructParticles" -case "$e" > "$e/log.reconstructParticles" 2>&1 || { cat "$e/log.reconstructParticles"; exit 1; }
 setUp twoPhase damBreak/zhou1999TwoPhase "particleSpacing 0.04;" "endTime 0.1; writeInterval 0.05;" \
     "numberOfSubdomains NP; method rcb;"
 runAll twoPhase 1 2
