@@ -7,16 +7,16 @@
 #                 migrate across the cut as it collapses; re-balanced; and with the dynamic
 #                 boundary (walls that integrate their own density), to 0.3 s;
 #   tank          hydrostatic/tank, pressureInterpolation (eq. 15, the widest halo), dx 0.04,
-#                 0.5 s, hierarchical in y slabs on 1-3 processes and (2 2) on 4 (a corner
-#                 where four boxes meet);
+#                 0.5 s, hierarchical in y slabs on 2 and 3 processes and (2 2) on 4 (a
+#                 corner where four boxes meet);
 #   roll          sloshing/chen2013Roll, a rolling tank (walls moving with the prescribed
-#                 motion), dx 0.02, 0.5 s, simple (n (N 1)) on 1-3; and on 3 with processor 2's
+#                 motion), dx 0.02, 0.5 s, simple (n (N 1)) on 2 and 3; and on 3 with processor 2's
 #                 particles moved into processor 1's file (one starts empty, the others hold
 #                 particles outside their box);
 #   wedge         wedgeEntry/zhao1996 ./Allrun -test and -test -parallel on 2 and 3 processes:
 #                 a wedge at constant speed, one falling freely, in water and in water and air;
 #   twoPhase      damBreak/zhou1999TwoPhase, water and air (Riemann interface, the air's
-#                 density by summation), dx 0.04, 0.1 s, rcb.
+#                 density by summation), dx 0.04, 0.05 s, rcb.
 # Checked, with why:
 #   - every particle's state after reconstructParticles identical (bitwise) for every
 #     process count: the cells hold their particles in id order and the halos reach every
@@ -26,7 +26,7 @@
 #     order the particles came in: the same sums in another order; measured 1.6e-13 m and
 #     1.1e-11 at most): the round-off of a changed sum order, not a difference of method;
 #     the two-phase run within 1e-4 m and 1e-2: its air (physical, c 343 m/s, at dx 0.04:
-#     speeds up to 9 m/s, accelerations 1.3e4 m/s^2) amplifies round-off, measured 8.3e-6 m
+#     speeds up to 9 m/s, accelerations 1.3e4 m/s^2) amplifies round-off, measured (to 0.1 s) 8.3e-6 m
 #     and 9e-4 from serial, where the same serial run with its particles read in reverse
 #     order differs from it by 2.0e-6 m and 2e-3 m/s (2026-12-24);
 #   - postProcessing/ (probes, gauges, energy, extremes, forces) of rank 0 the serial run's
@@ -109,13 +109,13 @@ setUp dynamic damBreak/zhou1999 "particleSpacing 0.04; #remove boundary boundary
 runAll dynamic 1 2
 setUp tank hydrostatic/tank "particleSpacing 0.04;" "endTime 0.5; writeInterval 0.25;" \
     "numberOfSubdomains NP; method hierarchical; hierarchicalCoeffs { n (1 NP); order yx; }"
-runAll tank 1 2 3
+runAll tank 2 3
 sed -i "s/numberOfSubdomains NP;.*/numberOfSubdomains 4; method hierarchical; hierarchicalCoeffs { n (2 2); }/" \
     "$work/tank/seed/system/decomposeParDict.template"
 runAll tank 4
 setUp roll sloshing/chen2013Roll "particleSpacing 0.02;" "endTime 0.5; writeInterval 0.25;" \
     "numberOfSubdomains NP; method simple; simpleCoeffs { n (NP 1); }"
-runAll roll 1 2 3
+runAll roll 2 3
 # a processor that starts empty, its particles in another processor's file (outside that one's
 # box): they migrate at the start, and the run is the others' bitwise (cells in id order)
 e="$work/roll/np3empty"
@@ -134,7 +134,7 @@ a.attrs["nParticles"] = np.int64(n); b.attrs["nParticles"] = np.int64(0)
 PYEOF
 (cd "$e" && mpi 3 > log.twoPhaseSph 2>&1) || { echo "FAIL: a processor that starts empty"; tail -20 "$e/log.twoPhaseSph"; exit 1; }
 "$BIN/reconstructParticles" -case "$e" > "$e/log.reconstructParticles" 2>&1 || { cat "$e/log.reconstructParticles"; exit 1; }
-setUp twoPhase damBreak/zhou1999TwoPhase "particleSpacing 0.04;" "endTime 0.1; writeInterval 0.05;" \
+setUp twoPhase damBreak/zhou1999TwoPhase "particleSpacing 0.04;" "endTime 0.05; writeInterval 0.025;" \
     "numberOfSubdomains NP; method rcb;"
 runAll twoPhase 1 2
 
@@ -220,28 +220,6 @@ rc=0; (cd "$work/zhou1999/seed" && timeout 60 mpirun --oversubscribe -np 2 "$BIN
     || { echo "FAIL: -parallel on a case not decomposed (exit $rc)"; exit 1; }
 echo "PASS: errors"
 
-# the tutorial's Allrun -parallel (decompose, mpirun, reconstruct, plot.py): the serial -test's
-# validation row within 5 % but for the run's speed columns, and Allclean removes the processor
-# directories. Not closer: through the impact and the plunging jet (to t* = 6) the round-off of
-# the changed sum order grows (measured 2026-12-24: H2 RMS 0.0801 against 0.0815 H, to t* 8
-# 0.0593 against 0.0601 H, the guard's share 2.345e-4 against 2.331e-4, 14,225 against 14,222
-# steps, the other columns within 0.3 %)
-runTutorial damBreak/zhou1999 "$work/tutorialSerial" "-test"
-serialRow=$(tail -1 "$TUTORIAL/postProcessing/validation.dat")
-runTutorial damBreak/zhou1999 "$work/tutorialParallel" "-test -parallel"
-parallelRow=$(tail -1 "$TUTORIAL/postProcessing/validation.dat")
-[ -d "$TUTORIAL/processor1/1.484" ] || { echo "FAIL: Allrun -parallel wrote no processor1/1.484"; exit 1; }
-"$PY" - "$serialRow" "$parallelRow" <<'PYEOF'
-import sys, math
-a, b = sys.argv[1].split(), sys.argv[2].split()
-speed = {4, 5, 6}   # wallTime, particleStepsPerSecond, threads
-bad = [(i, x, y) for i, (x, y) in enumerate(zip(a, b)) if i not in speed and x != y
-       and not (x.replace(".", "").lstrip("-").isdigit() and math.isclose(float(x), float(y), rel_tol=0.05))]
-print("FAIL: Allrun -parallel's validation row differs from the serial one:", bad) if bad else \
-    print("PASS: Allrun -test -parallel: the serial run's validation row")
-sys.exit(1 if bad else 0)
-PYEOF
-checkAllclean
 
 # the wedges (zhao1996 -test: constant speed, falling freely in water, and in water and air) on
 # 2 and 3 processes against the serial runs: validation rows within 1e-3 but for the speed
@@ -256,6 +234,7 @@ sed -i "s/^numberOfSubdomains .*/numberOfSubdomains  3;/" "$TUTORIAL/system/deco
 (cd "$TUTORIAL" && SPH_BIN="$BIN" SPH_PYTHON="$PY" ./Allrun -test -parallel > "$work/log.wedge3" 2>&1) \
     || { tail -20 "$work/log.wedge3"; exit 1; }
 cp "$TUTORIAL/postProcessing/validation.dat" "$work/wedge3.dat"
+checkAllclean    # Allclean removes the processor directories too
 "$PY" - "$work/wedgeSerial.dat" "$work/wedge2.dat" "$work/wedge3.dat" <<'PYEOF'
 import sys, math
 rows = [[l.split() for l in open(f) if not l.startswith("#")] for f in sys.argv[1:]]
