@@ -87,45 +87,22 @@ int Communicator::localSize() const
     return n;
 }
 
-double Communicator::minAll(double v) const
+namespace
 {
-    if (!mpi_) return v;
-    double r;
-    check(MPI_Allreduce(&v, &r, 1, MPI_DOUBLE, MPI_MIN, MPI_COMM_WORLD), "MPI_Allreduce");
+template<class T> T allReduce(T v, MPI_Datatype type, MPI_Op op)
+{
+    T r;
+    check(MPI_Allreduce(&v, &r, 1, type, op, MPI_COMM_WORLD), "MPI_Allreduce");
     return r;
 }
+} // namespace
 
-double Communicator::maxAll(double v) const
-{
-    if (!mpi_) return v;
-    double r;
-    check(MPI_Allreduce(&v, &r, 1, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD), "MPI_Allreduce");
-    return r;
-}
+double Communicator::minAll(double v) const { return mpi_ ? allReduce(v, MPI_DOUBLE, MPI_MIN) : v; }
+double Communicator::maxAll(double v) const { return mpi_ ? allReduce(v, MPI_DOUBLE, MPI_MAX) : v; }
+double Communicator::sumAll(double v) const { return mpi_ ? allReduce(v, MPI_DOUBLE, MPI_SUM) : v; }
+std::int64_t Communicator::sumAll(std::int64_t v) const { return mpi_ ? allReduce(v, MPI_INT64_T, MPI_SUM) : v; }
 
-double Communicator::sumAll(double v) const
-{
-    if (!mpi_) return v;
-    double r;
-    check(MPI_Allreduce(&v, &r, 1, MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD), "MPI_Allreduce");
-    return r;
-}
-
-std::int64_t Communicator::sumAll(std::int64_t v) const
-{
-    if (!mpi_) return v;
-    std::int64_t r;
-    check(MPI_Allreduce(&v, &r, 1, MPI_INT64_T, MPI_SUM, MPI_COMM_WORLD), "MPI_Allreduce");
-    return r;
-}
-
-bool Communicator::anyAll(bool v) const
-{
-    if (!mpi_) return v;
-    int i = v ? 1 : 0, r = 0;
-    check(MPI_Allreduce(&i, &r, 1, MPI_INT, MPI_MAX, MPI_COMM_WORLD), "MPI_Allreduce");
-    return r != 0;
-}
+bool Communicator::anyAll(bool v) const { return mpi_ ? allReduce(v ? 1 : 0, MPI_INT, MPI_MAX) != 0 : v; }
 
 void Communicator::sumAll(std::vector<double>& v) const
 {

@@ -8,7 +8,6 @@ namespace sph
 void updateParticleIndex(SolverData& d)
 {
     const auto& P = d.p;
-    if (d.comm) std::fill(d.indexOfId.begin(), d.indexOfId.end(), -1);   // a parallel run's ids come and go
     for (std::size_t i = 0; i < P.size(); ++i)
         d.indexOfId[static_cast<std::size_t>(P.id[i])] = static_cast<std::int64_t>(i);
 }

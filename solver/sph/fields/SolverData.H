@@ -138,10 +138,10 @@ struct SolverData
     CellList cells;
     std::size_t nFluid = 0, nWall = 0;
 
-    // A parallel run (SphSolver::Parallel; serial: comm nullptr): this rank
-    // holds the fluid particles of its subdomain, copies of the other ranks'
-    // fluid particles within the halo depth (layer haloLayer: their rates are
-    // computed and dropped) and every wall and body particle (replicated)
+    // A parallel run (SphParallel, ParticleExchange.H; serial: comm nullptr):
+    // this rank holds the fluid particles of its subdomain, copies of the other
+    // ranks' fluid particles within the halo depth (layer haloLayer: neighbours
+    // only, the pair loop skips them) and every wall and body particle (replicated)
     const Communicator* comm = nullptr;
     std::size_t nGlobal = 0;            //!< particles of all ranks (ids are 0 .. nGlobal - 1)
     bool canonicalOrder = false;        //!< cells hold their particles in id order (CellSort.H)

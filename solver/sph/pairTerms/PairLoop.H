@@ -6,8 +6,9 @@
   neighbours b within the kernel support (gather: a writes only its own
   rates) and calls each selected term on each pair, in the order given; a
   parallel run's halo copies (layer SolverData::haloLayer) are neighbours
-  only, their rates are their own processes'. The terms are the model: one struct per equation, in the file named after
-  its paper (the terms of a run are chosen in PairRates.H):
+  only, their rates are their own processes'. The terms are the model: one
+  struct per equation, in the file named after its paper (the terms of a
+  run are chosen in PairRates.H):
 
       WallPhaseStatesTerm            two-phase walls seen in a's phase
       Continuity(WithWalls)          eq. (3); with walls: the dynamic boundary

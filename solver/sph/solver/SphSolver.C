@@ -157,9 +157,12 @@ void SphSolver::rebalance()
 void SphSolver::exchange()
 {
     if (!d_.comm) return;
+    // the ids leaving: indexOfId spans every rank's particles, so only this rank's are reset
+    // (not the whole of it, every step)
+    for (const auto id : d_.p.id) d_.indexOfId[static_cast<std::size_t>(id)] = -1;
     exchangeParticles(d_, *decomposition_, haloDepth_);
     const std::size_t n = d_.p.size();
-    d_.resizeScratch();
+    for (auto* a : {&d_.un, &d_.vn, &d_.rhon, &d_.c, &d_.wax, &d_.way, &d_.wpw}) a->resize(n);
     models_.xsph.u.assign(n, 0.0);
     models_.xsph.v.assign(n, 0.0);
     kNext_.assign(n, 1.0);
