@@ -272,3 +272,57 @@ TEST(RiemannInterface, PerPhaseWallPressureIsEachPhasesOwn)
     EXPECT_GT(std::abs(M.p.ax[corner]), 100.0);
     EXPECT_LT(std::abs(O.p.ax[corner]), 0.01 * std::abs(M.p.ax[corner]));
 }
+
+// mDBC perPhase on (ModifiedDynamicBoundary_English2022.H, the default with
+// several phases): on the same hydrostatic two-layer column each phase's
+// ghost interpolates only its own particles, so the side wall's first-layer
+// particles next to the interface carry for the air the air's pressure and
+// for the water the water's (the tolerances of the pressureInterpolation test
+// above), while one ghost over all phases (perPhase off) gives both the same
+// value, fitted across the kink of the hydrostatic profile. The wall
+// particles' own pressure (P.p: written, probed) is the ghost over all phases
+// either way, bitwise. The corner air particle's push off the wall falls to
+// below 1 % of the one ghost's.
+TEST(RiemannInterface, MdbcPerPhaseGhostsAreEachPhasesOwn)
+{
+    auto hydrostatic = [](SphSolver& s) {
+        setHydrostatic(s);
+        s.preSolve();
+        s.boundaryPressure();
+        s.forces();
+    };
+    SphSolver mixed = column("Rezavand2020", 14000, {0, -9.81}, "", "type mDBC; perPhase off;");
+    SphSolver own = column("Rezavand2020", 14000, {0, -9.81}, "", "type mDBC;");
+    hydrostatic(mixed);
+    hydrostatic(own);
+    const auto& M = mixed.data();
+    const auto& O = own.data();
+    ASSERT_EQ(M.p.size(), O.p.size());
+    const double h = 1.3 * dx, pTop = 1000 + 1.0 * 9.81 * (H - Hw);
+    int n = 0;
+    double worstMixedAir = 0;
+    for (std::size_t b = 0; b < O.p.size(); ++b)
+    {
+        EXPECT_EQ(O.p.p[b], M.p.p[b]);
+        if (O.p.kind[b] == 0 || O.p.layer[b] != 0 || O.p.x[b] > 0 || std::abs(O.p.y[b] - Hw) > h) continue;
+        ++n;
+        const double air = O.wallP[wallPhaseIndex(b, 1, 2)], water = O.wallP[wallPhaseIndex(b, 0, 2)];
+        const double airRef = 1000 + 1.0 * 9.81 * (H - O.p.y[b]);
+        EXPECT_NEAR(air, airRef, 2.0) << "y " << O.p.y[b];
+        const double hw = Hw - O.p.y[b];
+        EXPECT_NEAR(water, pTop + 1000 * 9.81 * hw, std::max(0.005 * 1000 * 9.81 * std::abs(hw), 1.0)) << "y " << O.p.y[b];
+        EXPECT_EQ(M.wallP[wallPhaseIndex(b, 1, 2)], M.wallP[wallPhaseIndex(b, 0, 2)]);
+        worstMixedAir = std::max(worstMixedAir, std::abs(M.wallP[wallPhaseIndex(b, 1, 2)] - airRef));
+        std::cout << "y " << O.p.y[b] << ": air " << air - airRef << " Pa, water "
+                  << water - (pTop + 1000 * 9.81 * hw) << " Pa off their own; one ghost " << M.wallP[wallPhaseIndex(b, 1, 2)] - airRef
+                  << " Pa off the air's\n";
+    }
+    EXPECT_EQ(n, 2);
+    EXPECT_GT(worstMixedAir, 50.0);
+    std::size_t corner = O.p.size();
+    for (std::size_t i = 0; i < O.p.size(); ++i)
+        if (O.p.kind[i] == 0 && O.p.phase[i] == 1 && O.p.x[i] < dx && std::abs(O.p.y[i] - Hw - 0.5 * dx) < 1e-9) corner = i;
+    ASSERT_LT(corner, O.p.size());
+    std::cout << "corner air: ax " << M.p.ax[corner] << " (one ghost), " << O.p.ax[corner] << " (perPhase) m/s^2\n";
+    EXPECT_LT(std::abs(O.p.ax[corner]), 0.01 * std::abs(M.p.ax[corner]));
+}

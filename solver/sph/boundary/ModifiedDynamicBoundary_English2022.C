@@ -1,10 +1,12 @@
 #include "ModifiedDynamicBoundary_English2022.H"
 
+#include "Error.H"
 #include "Kernels.H"
 #include "Log.H"
 
 #include <Eigen/Dense>
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 namespace sph
@@ -26,36 +28,88 @@ ModifiedDynamicBoundary_English2022::ModifiedDynamicBoundary_English2022(const D
 {
     const std::string e = boundary.getChoiceOrDefault("extrapolation", {"gradient", "hydrostatic"}, "gradient");
     extrapolation_ = e == "hydrostatic" ? Extrapolation::hydrostatic : Extrapolation::gradient;
+    perPhase_ = boundary.getOrDefault<bool>("perPhase", perPhase_);
 }
 
 void ModifiedDynamicBoundary_English2022::init(SolverData& d)
 {
+    nPhases_ = perPhase_ ? d.phases.size() : 1;
+    if (nPhases_ > maxPhases)
+        throw FatalError("mDBC boundary: perPhase handles at most " + std::to_string(maxPhases)
+                         + " phases, the case has " + std::to_string(nPhases_));
     // measured 2026-12-24: damBreak/zhou1999TwoPhase (dx 0.04, Riemann interface, physical
-    // air) diverged at the impact with mDBC, with and without mirrorVelocity (an air particle
-    // driven to negative density; a water particle at 0.49 rho0), where pressureInterpolation runs
-    if (d.phases.size() > 1)
-        warning("boundary type mDBC is not validated with more than one phase: on the two-phase dam "
-                "break (damBreak/zhou1999TwoPhase) it diverged at the impact; pressureInterpolation "
-                "(perPhase on) is the tested two-phase wall");
+    // air) diverged at the impact with one ghost over all phases (perPhase off)
+    if (d.phases.size() > 1 && !perPhase_)
+        warning("boundary type mDBC with perPhase off interpolates one ghost over all phases: on the "
+                "two-phase dam break (damBreak/zhou1999TwoPhase) it diverged at the impact; perPhase on "
+                "(the default) gives each phase its own ghost");
     wallIds_ = wallParticleIds(d.p);
+}
+
+ModifiedDynamicBoundary_English2022::Ghost
+ModifiedDynamicBoundary_English2022::solve(const Moments& M, const GhostFrame& f) const
+{
+    Ghost g;
+    g.volumeSum = M.A(0, 0);
+    if (!(g.volumeSum > 0.0)) { g.p = f.chi; return g; }   // not submerged: switched off
+    const double rhoG = M.srho / g.volumeSum;
+    const double hydro = rhoG * (f.gx * f.dbx + f.gy * f.dby);
+    // the Shepard value is the pressure at the particles' weighted centroid r_c (exact for a
+    // linear field), r_c = r_g + (A01, A02) / A00: carried from there, not from the ghost
+    const double shepard = M.rhs(0) / g.volumeSum
+                           + rhoG * (f.gx * (f.dbx - M.A(0, 1) / g.volumeSum) + f.gy * (f.dby - M.A(0, 2) / g.volumeSum));
+    if (g.volumeSum < thinVolumeSum)
+    {
+        g.mode = Ghost::thin;
+        g.p = std::max(f.chi, shepard);
+        return g;
+    }
+    // dimensionless: position columns / h, gradient rows * h
+    Eigen::Matrix3d S = M.A;
+    S.col(1) /= f.h; S.col(2) /= f.h; S.row(1) *= f.h; S.row(2) *= f.h;
+    const double det = S.determinant();
+    if (std::abs(det) >= minDeterminant)
+    {
+        const Eigen::Matrix3d Si = S.inverse();
+        if (infNorm(S) * infNorm(Si) <= maxCondition)
+        {
+            const Eigen::Vector3d sol = M.A.inverse() * M.rhs;   // p_g, dp/dx, dp/dy
+            g.mode = Ghost::corrected;
+            g.p = extrapolation_ == Extrapolation::gradient ? sol(0) + sol(1) * f.dbx + sol(2) * f.dby
+                                                            : sol(0) + hydro;
+            return g;
+        }
+    }
+    g.mode = Ghost::shepard;
+    g.p = shepard;
+    return g;
 }
 
 template<class Kernel>
 ModifiedDynamicBoundary_English2022::Ghost
-ModifiedDynamicBoundary_English2022::ghost(const SolverData& d, const Kernel& K, std::size_t b) const
+ModifiedDynamicBoundary_English2022::ghost(const SolverData& d, const Kernel& K, std::size_t b, std::size_t nPhases,
+                                           Ghost* phaseGhosts) const
 {
     const auto& P = d.p;
     const double* x = P.x.data(); const double* y = P.y.data();
     const double* rho = d.rhon.data(); const double* m = P.m.data();
     const std::uint8_t* kind = P.kind.data();
+    const std::int32_t* phase = P.phase.data();
     const double sup = Kernel::supportFactor * K.h, sup2 = sup * sup;
     const double xg = 2.0 * P.wx[b] - x[b], yg = 2.0 * P.wy[b] - y[b];
-    const double dbx = x[b] - xg, dby = y[b] - yg;   // r_b - r_g
-    const Phase& ph = d.phases.phases()[P.phase[b]];
+    const std::size_t np = phaseGhosts ? nPhases : 1;
 
-    Eigen::Matrix3d A = Eigen::Matrix3d::Zero();
-    Eigen::Vector3d rhs = Eigen::Vector3d::Zero();
-    double srho = 0.0;
+    // the moments of all fluid, and of each phase's (with phaseGhosts); the first summed in the
+    // same order either way (P.p bitwise alike with and without perPhase)
+    Moments all;
+    std::array<Moments, maxPhases> M;
+    auto add = [](Moments& q, double rx, double ry, double vw, double vfx, double vfy, double pa, double ra) {
+        q.A(0, 0) += vw;  q.A(0, 1) -= rx * vw;  q.A(0, 2) -= ry * vw;
+        q.A(1, 0) += vfx; q.A(1, 1) -= rx * vfx; q.A(1, 2) -= ry * vfx;
+        q.A(2, 0) += vfy; q.A(2, 1) -= rx * vfy; q.A(2, 2) -= ry * vfy;
+        q.rhs(0) += pa * vw; q.rhs(1) += pa * vfx; q.rhs(2) += pa * vfy;
+        q.srho += ra * vw;
+    };
     d.cells.forEachRangeInBox(xg, yg, sup, [&](std::size_t a0, std::size_t a1) {
         for (std::size_t a = a0; a < a1; ++a)
         {
@@ -67,46 +121,25 @@ ModifiedDynamicBoundary_English2022::ghost(const SolverData& d, const Kernel& K,
             const double V = m[a] / rho[a];
             const double vw = V * K.W(r), vF = V * K.F(r);   // grad_g W = F r_gf
             const double vfx = vF * rx, vfy = vF * ry;
-            A(0, 0) += vw;  A(0, 1) -= rx * vw;  A(0, 2) -= ry * vw;
-            A(1, 0) += vfx; A(1, 1) -= rx * vfx; A(1, 2) -= ry * vfx;
-            A(2, 0) += vfy; A(2, 1) -= rx * vfy; A(2, 2) -= ry * vfy;
-            const double pa = P.p[a];
-            rhs(0) += pa * vw; rhs(1) += pa * vfx; rhs(2) += pa * vfy;
-            srho += rho[a] * vw;
+            add(all, rx, ry, vw, vfx, vfy, P.p[a], rho[a]);
+            if (np > 1) add(M[static_cast<std::size_t>(phase[a])], rx, ry, vw, vfx, vfy, P.p[a], rho[a]);
         }
     });
 
-    Ghost g;
-    g.volumeSum = A(0, 0);
-    if (!(g.volumeSum > 0.0)) { g.p = ph.chi; return g; }   // not submerged: switched off
-    const double gx = d.g[0] - P.ax[b], gy = d.g[1] - P.ay[b];
-    const double rhoG = srho / g.volumeSum;
-    const double hydro = rhoG * (gx * dbx + gy * dby);
-    const double shepard = rhs(0) / g.volumeSum;
-    if (g.volumeSum < thinVolumeSum)
+    GhostFrame f;
+    f.h = K.h;
+    f.dbx = x[b] - xg; f.dby = y[b] - yg;   // r_b - r_g
+    f.gx = d.g[0] - P.ax[b]; f.gy = d.g[1] - P.ay[b];
+    const auto& phases = d.phases.phases();
+    f.chi = phases[P.phase[b]].chi;
+    const Ghost g = solve(all, f);
+    if (np == 1) return g;
+    // each phase its own ghost (perPhase): a phase with no particle at the ghost sees the one over all
+    for (std::size_t k = 0; k < np; ++k)
     {
-        g.mode = Ghost::thin;
-        g.p = std::max(ph.chi, shepard + hydro);
-        return g;
+        f.chi = phases[k].chi;
+        phaseGhosts[k] = M[k].A(0, 0) > 0.0 ? solve(M[k], f) : g;
     }
-    // dimensionless: position columns / h, gradient rows * h
-    Eigen::Matrix3d S = A;
-    S.col(1) /= K.h; S.col(2) /= K.h; S.row(1) *= K.h; S.row(2) *= K.h;
-    const double det = S.determinant();
-    if (std::abs(det) >= minDeterminant)
-    {
-        const Eigen::Matrix3d Si = S.inverse();
-        if (infNorm(S) * infNorm(Si) <= maxCondition)
-        {
-            const Eigen::Vector3d sol = A.inverse() * rhs;   // p_g, dp/dx, dp/dy
-            g.mode = Ghost::corrected;
-            g.p = extrapolation_ == Extrapolation::gradient ? sol(0) + sol(1) * dbx + sol(2) * dby
-                                                            : sol(0) + hydro;
-            return g;
-        }
-    }
-    g.mode = Ghost::shepard;
-    g.p = shepard + hydro;
     return g;
 }
 
@@ -116,12 +149,16 @@ void ModifiedDynamicBoundary_English2022::updateWalls(SolverData& d)
     const auto& idx = d.indexOfId;
     const auto& phases = d.phases.phases();
     const std::size_t nw = wallIds_.size();
+    const std::size_t np = nPhases_;
+    if (np > 1) d.wallPhasePressure.resize(P.size() * np);
     withKernel(d.schemes.kernel, d.schemes.h, [&](const auto& K) {
         #pragma omp parallel for schedule(static)
         for (std::size_t w = 0; w < nw; ++w)
         {
             const std::size_t b = static_cast<std::size_t>(idx[wallIds_[w]]);
-            const Ghost g = ghost(d, K, b);
+            std::array<Ghost, maxPhases> gk;
+            const Ghost g = ghost(d, K, b, np, np > 1 ? gk.data() : nullptr);
+            for (std::size_t k = 0; np > 1 && k < np; ++k) d.wallPhasePressure[wallPhaseIndex(b, k, np)] = gk[k].p;
             const Phase& ph = phases[P.phase[b]];
             const double r = g.mode == Ghost::dry ? ph.rho0 : ph.density(g.p);
             P.p[b] = g.p;
@@ -134,8 +171,8 @@ void ModifiedDynamicBoundary_English2022::updateWalls(SolverData& d)
 
 // the kernels' instantiations (for the unit tests; updateWalls makes its own)
 template ModifiedDynamicBoundary_English2022::Ghost
-ModifiedDynamicBoundary_English2022::ghost(const SolverData&, const CubicSpline&, std::size_t) const;
+ModifiedDynamicBoundary_English2022::ghost(const SolverData&, const CubicSpline&, std::size_t, std::size_t, Ghost*) const;
 template ModifiedDynamicBoundary_English2022::Ghost
-ModifiedDynamicBoundary_English2022::ghost(const SolverData&, const WendlandC2&, std::size_t) const;
+ModifiedDynamicBoundary_English2022::ghost(const SolverData&, const WendlandC2&, std::size_t, std::size_t, Ghost*) const;
 
 } // namespace sph

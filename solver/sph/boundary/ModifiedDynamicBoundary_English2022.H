@@ -32,8 +32,8 @@
     off, p = chi and rho = rho0 (the rest state; its velocity is the wall's
     as always here);
   - a thinly wetted ghost, sum V W < 0.1 (a tenth of a full support): the
-    Shepard value p_g = sum V p W / sum V W, carried hydrostatically, and not
-    below chi ("trying to avoid too negative pressures": one splashed
+    Shepard value sum V p W / sum V W, carried hydrostatically (below), and
+    not below chi ("trying to avoid too negative pressures": one splashed
     particle must not pull the wall into tension);
   - an ill-conditioned system (|det| < 1e-3 or a condition number above 50
     of the matrix made dimensionless with h, see below): the Shepard value,
@@ -50,11 +50,20 @@
     and its gradient rows multiplied by h (a dimensionless matrix, I for a
     full uniform support) and the same limit 50 applies to its
     infinity-norm condition number.
-  - The Shepard fall-backs are carried hydrostatically (the hydrostatic
-    mode's formula) instead of taking the ghost value unchanged: a wall
-    particle 1.5 dx deep under a thin film otherwise reads the film's
-    pressure, not the pressure its depth gives (Adami et al.'s eq. 27 does
-    the same carry).
+  - The Shepard fall-backs are carried hydrostatically instead of taking
+    the ghost value unchanged: a wall particle 1.5 dx deep under a thin film
+    otherwise reads the film's pressure, not the pressure its depth gives
+    (Adami et al.'s eq. 27 does the same carry). The carry starts at the
+    fluid's weighted centroid r_c = sum V W r_f / sum V W (= r_g + (A01,
+    A02) / A00), where the Shepard mean is the pressure of a linear field,
+    not at the ghost: a fall-back is a ghost whose support is cut (a free
+    surface, a water-air interface, a corner), and there the centroid lies
+    up to h from the ghost; carried from the ghost, a side wall's particle
+    just above the water read the water's pressure h below it (unit test
+    RiemannInterface.MdbcPerPhaseGhostsAreEachPhasesOwn: 512 Pa too high at
+    dx 0.05, now within 0.01 Pa of the hydrostatic line). Since
+    2026-12-24; before, the carry began at the ghost (single-phase results
+    moved: README "Wall treatments on one sensor").
   - The wall velocity is the prescribed one (English et al.'s free-slip
     form); boundary { mirrorVelocity on; } adds the mirrored velocity in the
     fluid's continuity as for the other treatments.
@@ -64,10 +73,22 @@
     that falls inside another part of a solid (a thin body) finds little or
     no fluid and takes the fall-backs.
 
-  Two phases: not validated. On damBreak/zhou1999TwoPhase (dx 0.04, the
-  Riemann interface, physical air) it diverged at the impact with and
-  without mirrorVelocity (2026-12-24), so init() warns for a case of more
-  than one phase.
+  Two phases (perPhase on, the default; beyond English et al., who treat
+  one phase): each phase k gets its own ghost value from its own particles
+  alone (the moments summed per phase in the same pass), which the wall
+  shows to phase k (SolverData::wallPhasePressure, WallPhaseStates.H); a
+  phase with no particle at the ghost sees the value over all phases. The
+  pressure is continuous across a water-air interface but its gradient
+  jumps 1000-fold (rho g), so one first-order fit across the interface is
+  wrong for both phases near it: on the hydrostatic two-layer column (dx
+  0.05) the air's wall particles at the interface read 308 Pa above the
+  air's pressure with one ghost, 5e-5 Pa with their own (unit test). With
+  one ghost over all phases (perPhase off) damBreak/zhou1999TwoPhase (dx
+  0.04, Riemann interface, physical air) diverged at the impact (t = 0.54
+  and 0.76 s, with and without mirrorVelocity: an air particle driven out
+  of the tank or to negative density); with perPhase it runs to t* = 8
+  (README). The wall particle's own pressure (written, probed) is the ghost
+  over all phases either way, bitwise.
 
   Reference: A. English, J.M. Dominguez, R. Vacondio, A.J.C. Crespo, P.K.
   Stansby, S.J. Lind, L. Chiapponi, M. Gomez-Gesteira (2022), Modified
@@ -78,6 +99,8 @@
 #pragma once
 
 #include "BoundaryTreatment.H"
+
+#include <Eigen/Core>
 
 #include <cstdint>
 #include <vector>
@@ -99,7 +122,8 @@ public:
     };
 
     static constexpr const char* typeName = "mDBC";
-    static std::vector<std::string> coefficientKeys() { return {"extrapolation"}; }
+    static std::vector<std::string> coefficientKeys() { return {"extrapolation", "perPhase"}; }
+    //- Reads extrapolation (gradient), perPhase (on)
     explicit ModifiedDynamicBoundary_English2022(const Dictionary& boundary);
 
     std::string name() const override { return typeName; }
@@ -110,12 +134,37 @@ public:
     //  the wall; its interpolation sums the fluid within the support
     double fluidReach(const SolverData& d) const override { return 2.0 * maxWallDepth(d.p) + d.schemes.support(); }
 
-    //- The ghost value of wall particle b (level-n fluid state, current cell list)
+    //- The ghost value of wall particle b over all fluid (level-n fluid state,
+    //  current cell list); with phaseGhosts (nPhases entries) also each
+    //  phase's own ghost value (a phase with no particle at the ghost: the one
+    //  over all)
     template<class Kernel>
-    Ghost ghost(const SolverData& d, const Kernel& K, std::size_t b) const;
+    Ghost ghost(const SolverData& d, const Kernel& K, std::size_t b, std::size_t nPhases = 1,
+                Ghost* phaseGhosts = nullptr) const;
+
+    static constexpr std::size_t maxPhases = 8;
 
 private:
+    //- The corrected system's moments of one set of fluid particles at a ghost
+    struct Moments
+    {
+        Eigen::Matrix3d A = Eigen::Matrix3d::Zero();
+        Eigen::Vector3d rhs = Eigen::Vector3d::Zero();
+        double srho = 0.0;   //!< sum V rho W
+    };
+    //- What carrying a ghost value back to its wall particle needs
+    struct GhostFrame
+    {
+        double h = 0.0, chi = 0.0;
+        double dbx = 0.0, dby = 0.0;   //!< r_b - r_g
+        double gx = 0.0, gy = 0.0;     //!< g - a_w
+    };
+    //- The wall particle's value from one set of moments, with the safeguards
+    Ghost solve(const Moments& M, const GhostFrame& f) const;
+
     Extrapolation extrapolation_ = Extrapolation::gradient;
+    bool perPhase_ = true;                //!< each phase its own ghost (two phases)
+    std::size_t nPhases_ = 1;             //!< > 1: perPhase with several phases
     std::vector<std::int64_t> wallIds_;   //!< ids of all wall and body particles
 };
 
