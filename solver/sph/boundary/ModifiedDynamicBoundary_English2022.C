@@ -47,7 +47,19 @@ void ModifiedDynamicBoundary_English2022::init(SolverData& d)
 }
 
 ModifiedDynamicBoundary_English2022::Ghost
-ModifiedDynamicBoundary_English2022::solve(const Moments& M, const GhostFrame& f) const
+ModifiedDynamicBoundary_English2022::solve(const Moments& M, const GhostFrame& f, bool limited) const
+{
+    Ghost g = solveUnlimited(M, f);
+    if (limited && g.mode != Ghost::dry)
+    {
+        g.p = std::clamp(g.p, M.lo, M.hi);
+        if (g.mode == Ghost::thin) g.p = std::max(f.chi, g.p);
+    }
+    return g;
+}
+
+ModifiedDynamicBoundary_English2022::Ghost
+ModifiedDynamicBoundary_English2022::solveUnlimited(const Moments& M, const GhostFrame& f) const
 {
     Ghost g;
     g.volumeSum = M.A(0, 0);
@@ -98,6 +110,7 @@ ModifiedDynamicBoundary_English2022::ghost(const SolverData& d, const Kernel& K,
     const double sup = Kernel::supportFactor * K.h, sup2 = sup * sup;
     const double xg = 2.0 * P.wx[b] - x[b], yg = 2.0 * P.wy[b] - y[b];
     const std::size_t np = phaseGhosts ? nPhases : 1;
+    const double gx = d.g[0] - P.ax[b], gy = d.g[1] - P.ay[b];   // g - a_w
 
     // the moments of all fluid, and of each phase's (with phaseGhosts); the first summed in the
     // same order either way (P.p bitwise alike with and without perPhase)
@@ -122,23 +135,32 @@ ModifiedDynamicBoundary_English2022::ghost(const SolverData& d, const Kernel& K,
             const double vw = V * K.W(r), vF = V * K.F(r);   // grad_g W = F r_gf
             const double vfx = vF * rx, vfy = vF * ry;
             add(all, rx, ry, vw, vfx, vfy, P.p[a], rho[a]);
-            if (np > 1) add(M[static_cast<std::size_t>(phase[a])], rx, ry, vw, vfx, vfy, P.p[a], rho[a]);
+            if (np > 1)
+            {
+                Moments& q = M[static_cast<std::size_t>(phase[a])];
+                add(q, rx, ry, vw, vfx, vfy, P.p[a], rho[a]);
+                const double carried = P.p[a] + rho[a] * (gx * (x[b] - x[a]) + gy * (y[b] - y[a]));
+                q.lo = std::min(q.lo, carried);
+                q.hi = std::max(q.hi, carried);
+            }
         }
     });
 
     GhostFrame f;
     f.h = K.h;
     f.dbx = x[b] - xg; f.dby = y[b] - yg;   // r_b - r_g
-    f.gx = d.g[0] - P.ax[b]; f.gy = d.g[1] - P.ay[b];
+    f.gx = gx; f.gy = gy;
     const auto& phases = d.phases.phases();
     f.chi = phases[P.phase[b]].chi;
     const Ghost g = solve(all, f);
     if (np == 1) return g;
-    // each phase its own ghost (perPhase): a phase with no particle at the ghost sees the one over all
+    // each phase its own ghost (perPhase), limited to the range of its particles' pressures
+    // carried to the wall particle (a phase's few particles at the ghost fit a gradient that is
+    // noise: see the header); a phase with no particle at the ghost sees the one over all
     for (std::size_t k = 0; k < np; ++k)
     {
         f.chi = phases[k].chi;
-        phaseGhosts[k] = M[k].A(0, 0) > 0.0 ? solve(M[k], f) : g;
+        phaseGhosts[k] = M[k].A(0, 0) > 0.0 ? solve(M[k], f, true) : g;
     }
     return g;
 }

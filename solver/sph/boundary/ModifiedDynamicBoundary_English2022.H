@@ -82,13 +82,19 @@
   jumps 1000-fold (rho g), so one first-order fit across the interface is
   wrong for both phases near it: on the hydrostatic two-layer column (dx
   0.05) the air's wall particles at the interface read 308 Pa above the
-  air's pressure with one ghost, 5e-5 Pa with their own (unit test). With
-  one ghost over all phases (perPhase off) damBreak/zhou1999TwoPhase (dx
-  0.04, Riemann interface, physical air) diverged at the impact (t = 0.54
-  and 0.76 s, with and without mirrorVelocity: an air particle driven out
-  of the tank or to negative density); with perPhase it runs to t* = 8
-  (README). The wall particle's own pressure (written, probed) is the ghost
-  over all phases either way, bitwise.
+  air's pressure with one ghost, 5e-5 Pa with their own (unit test). A
+  phase's own value is limited to the range of its particles' pressures
+  carried hydrostatically to the wall particle, p_f + rho_f (g - a_w) .
+  (r_b - r_f) (exact for hydrostatics, so the limit never acts there): a
+  phase with a few particles at the ghost fits a gradient that is noise,
+  and extrapolated over 2 d it gave an air wall particle tens of kPa of
+  tension; two air particles pinned 0.1 dx apart in the impact corner by
+  the guard were then pulled through the wall (damBreak/zhou1999TwoPhase,
+  dx 0.04, mirrorVelocity, write interval 0.013 s: diverged at t = 0.842 s
+  without the limit). With one ghost over all phases (perPhase off) the
+  same case diverged at the impact (t = 0.54 and 0.76 s, with and without
+  mirrorVelocity). The wall particle's own pressure (written, probed) is
+  the unlimited ghost over all phases either way, bitwise.
 
   Reference: A. English, J.M. Dominguez, R. Vacondio, A.J.C. Crespo, P.K.
   Stansby, S.J. Lind, L. Chiapponi, M. Gomez-Gesteira (2022), Modified
@@ -103,6 +109,7 @@
 #include <Eigen/Core>
 
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 namespace sph
@@ -151,6 +158,9 @@ private:
         Eigen::Matrix3d A = Eigen::Matrix3d::Zero();
         Eigen::Vector3d rhs = Eigen::Vector3d::Zero();
         double srho = 0.0;   //!< sum V rho W
+        //- the range of p_f + rho_f (g - a_w) . (r_b - r_f) over the set (each particle's
+        //  pressure carried to the wall particle): the bounds of a phase's own ghost value
+        double lo = std::numeric_limits<double>::infinity(), hi = -std::numeric_limits<double>::infinity();
     };
     //- What carrying a ghost value back to its wall particle needs
     struct GhostFrame
@@ -159,8 +169,10 @@ private:
         double dbx = 0.0, dby = 0.0;   //!< r_b - r_g
         double gx = 0.0, gy = 0.0;     //!< g - a_w
     };
-    //- The wall particle's value from one set of moments, with the safeguards
-    Ghost solve(const Moments& M, const GhostFrame& f) const;
+    //- The wall particle's value from one set of moments, with the safeguards;
+    //  limited: within [M.lo, M.hi] (a phase's own ghost)
+    Ghost solve(const Moments& M, const GhostFrame& f, bool limited = false) const;
+    Ghost solveUnlimited(const Moments& M, const GhostFrame& f) const;
 
     Extrapolation extrapolation_ = Extrapolation::gradient;
     bool perPhase_ = true;                //!< each phase its own ghost (two phases)
