@@ -4,9 +4,8 @@
 # 3,150 air particles; phaseInterface Rezavand2020, the air's physical sound speed c0 = 343 m/s
 # (B = 84,000 Pa), the air's density by summation every step (densityReinitialisation
 # lightPhaseSummation, MLS every 20 steps for the water), the paper's alpha 0.03 with the switch,
-# XSPH 0.5, chi = 1000 Pa; since 2026-12-24 night the single-phase tutorial's wall, mDBC with
-# each phase's own ghost + mirrorVelocity (pressureInterpolation before); and the same case
-# without the air in singlePhase/), to t sqrt(g/H) = 8 (t = 1.978 s).
+# XSPH 0.5, chi = 1000 Pa, pressureInterpolation; and the same case without the air in
+# singlePhase/), to t sqrt(g/H) = 8 (t = 1.978 s).
 #
 # Asserted (tests/lib/zhou1999TwoPhase, the checks of the paper's model's
 # tests/long/zhou1999TwoPhasePaperModel.sh):
@@ -18,13 +17,10 @@
 # - at most 60,000 steps: the time step on each phase's own sound speed (measured 46,092 steps,
 #   one thread, against the paper's terms' 563,136 at the interface stiffness; 60,000 is
 #   30 % above, far below what the interface-stiffness step would take).
-# Measured (2026-12-17, pressureInterpolation, one thread beside another run): t* = 8 reached,
-# 0 particles outside at 81 times, gauge RMS vs Zhou H1 0.063 / H2 0.057 H, single vs two-phase
-# 0.040 / 0.018 H, 46,092 steps in 310 s, largest air speed 71 m/s (air jetting from the
-# closing corner: Bernoulli at the 35 kPa of the impact gives far more). With mDBC +
-# mirrorVelocity (2026-12-24 night, four runs differing in write interval, two-phase run only):
-# t* = 8 reached, 0 outside, H1 0.059-0.098 H, H2 0.056-0.071 H, 45,320-46,359 steps, largest
-# air speed 42-103 m/s; this run's figures are in the test's log.
+# Measured (2026-12-17, one thread beside another run): t* = 8 reached, 0 particles outside at
+# 81 times, gauge RMS vs Zhou H1 0.063 / H2 0.057 H, single vs two-phase 0.040 / 0.018 H,
+# 46,092 steps in 310 s, largest air speed 71 m/s (air jetting from the closing corner:
+# Bernoulli at the 35 kPa of the impact gives far more).
 # ctest-timeout: 1800
 set -euo pipefail
 . "$2/tests/lib/regressionFunctions"
