@@ -7,6 +7,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <iostream>
+#include <utility>
 #include <vector>
 
 using namespace sph;
@@ -221,6 +223,67 @@ TEST(RiemannInterface, SaneDensityRangeIsEachPhases)
     }
 }
 
+namespace
+{
+
+//- The hydrostatic two-layer column with one wall pressure over all phases
+//  (boundary `one`) and with each phase's own (boundary `own`), rates computed
+struct PerPhaseColumns
+{
+    SphSolver one, own;
+    PerPhaseColumns(const std::string& oneBoundary, const std::string& ownBoundary)
+    :   one(column("Rezavand2020", 14000, {0, -9.81}, "", oneBoundary)),
+        own(column("Rezavand2020", 14000, {0, -9.81}, "", ownBoundary))
+    {
+        for (SphSolver* s : {&one, &own})
+        {
+            setHydrostatic(*s);
+            s->preSolve();
+            s->boundaryPressure();
+            s->forces();
+        }
+    }
+};
+
+//- The common checks of the side wall's first-layer particles within h of the
+//  interface (see the tests): each phase's own pressure in `own`, one value
+//  for both in `one`, the wall particles' own P.p bitwise alike. Returns, per
+//  such particle, its height and `one`'s air pressure less the air's.
+std::vector<std::pair<double, double>> checkInterfaceWall(const SolverData& M, const SolverData& O)
+{
+    EXPECT_EQ(M.p.size(), O.p.size());
+    const double h = 1.3 * dx, pTop = 1000 + 1.0 * 9.81 * (H - Hw);
+    std::vector<std::pair<double, double>> out;
+    for (std::size_t b = 0; b < O.p.size() && b < M.p.size(); ++b)
+    {
+        EXPECT_EQ(O.p.p[b], M.p.p[b]);
+        if (O.p.kind[b] == 0 || O.p.layer[b] != 0 || O.p.x[b] > 0 || std::abs(O.p.y[b] - Hw) > h) continue;
+        const double air = O.wallP[wallPhaseIndex(b, 1, 2)], water = O.wallP[wallPhaseIndex(b, 0, 2)];
+        const double airRef = 1000 + 1.0 * 9.81 * (H - O.p.y[b]), hw = Hw - O.p.y[b];
+        const double waterRef = pTop + 1000 * 9.81 * hw;
+        EXPECT_NEAR(air, airRef, 2.0) << "y " << O.p.y[b];
+        EXPECT_NEAR(water, waterRef, std::max(0.005 * 1000 * 9.81 * std::abs(hw), 1.0)) << "y " << O.p.y[b];
+        EXPECT_EQ(M.wallP[wallPhaseIndex(b, 1, 2)], M.wallP[wallPhaseIndex(b, 0, 2)]);
+        const double oneOff = M.wallP[wallPhaseIndex(b, 1, 2)] - airRef;
+        std::cout << "y " << O.p.y[b] << ": air " << air - airRef << " Pa, water " << water - waterRef
+                  << " Pa off their own; one pressure " << oneOff << " Pa off the air's\n";
+        out.emplace_back(O.p.y[b], oneOff);
+    }
+    EXPECT_EQ(out.size(), 2u);
+    return out;
+}
+
+//- The air particle in the corner of the left wall and the water's top row
+std::size_t cornerAir(const SolverData& d)
+{
+    for (std::size_t i = 0; i < d.p.size(); ++i)
+        if (d.p.kind[i] == 0 && d.p.phase[i] == 1 && d.p.x[i] < dx && std::abs(d.p.y[i] - Hw - 0.5 * dx) < 1e-9) return i;
+    ADD_FAILURE() << "no corner air particle";
+    return 0;
+}
+
+} // namespace
+
 // pressureInterpolation perPhase on (PressureInterpolationBoundary_Gong2016.H,
 // point 6): on the hydrostatic two-layer column the side wall's first-layer
 // particles next to the interface (within h: both phases reach their
@@ -235,39 +298,12 @@ TEST(RiemannInterface, SaneDensityRangeIsEachPhases)
 // the wall the mixed pressure gives (>100 m/s^2), falls below 1 % of it.
 TEST(RiemannInterface, PerPhaseWallPressureIsEachPhasesOwn)
 {
-    auto hydrostatic = [](SphSolver& s) {
-        setHydrostatic(s);
-        s.preSolve();
-        s.boundaryPressure();
-        s.forces();
-    };
-    SphSolver mixed = column("Rezavand2020", 14000, {0, -9.81});
-    SphSolver own = column("Rezavand2020", 14000, {0, -9.81}, "", "type pressureInterpolation; perPhase on;");
-    hydrostatic(mixed);
-    hydrostatic(own);
-    const auto& M = mixed.data();
-    const auto& O = own.data();
-    ASSERT_EQ(M.p.size(), O.p.size());
-    const double h = 1.3 * dx, pTop = 1000 + 1.0 * 9.81 * (H - Hw);
-    int n = 0;
-    for (std::size_t b = 0; b < O.p.size(); ++b)
-    {
-        EXPECT_EQ(O.p.p[b], M.p.p[b]);
-        if (O.p.kind[b] == 0 || O.p.layer[b] != 0 || O.p.x[b] > 0 || std::abs(O.p.y[b] - Hw) > h) continue;
-        ++n;
-        const double air = O.wallP[wallPhaseIndex(b, 1, 2)], water = O.wallP[wallPhaseIndex(b, 0, 2)];
-        EXPECT_NEAR(air, 1000 + 1.0 * 9.81 * (H - O.p.y[b]), 2.0) << "y " << O.p.y[b];
-        const double hw = Hw - O.p.y[b];
-        EXPECT_NEAR(water, pTop + 1000 * 9.81 * hw, std::max(0.005 * 1000 * 9.81 * std::abs(hw), 1.0)) << "y " << O.p.y[b];
-        EXPECT_EQ(M.wallP[wallPhaseIndex(b, 1, 2)], M.wallP[wallPhaseIndex(b, 0, 2)]);
-        if (O.p.y[b] > Hw) { EXPECT_GT(M.wallP[wallPhaseIndex(b, 1, 2)] - air, 50.0) << "y " << O.p.y[b]; }
-    }
-    EXPECT_EQ(n, 2);
-    // the air particle in the corner of the left wall and the water's top row
-    std::size_t corner = O.p.size();
-    for (std::size_t i = 0; i < O.p.size(); ++i)
-        if (O.p.kind[i] == 0 && O.p.phase[i] == 1 && O.p.x[i] < dx && std::abs(O.p.y[i] - Hw - 0.5 * dx) < 1e-9) corner = i;
-    ASSERT_LT(corner, O.p.size());
+    const PerPhaseColumns c("type pressureInterpolation;", "type pressureInterpolation; perPhase on;");
+    const auto& M = c.one.data();
+    const auto& O = c.own.data();
+    for (const auto& [y, oneOff] : checkInterfaceWall(M, O))
+        if (y > Hw) { EXPECT_GT(oneOff, 50.0) << "y " << y; }
+    const std::size_t corner = cornerAir(O);
     std::cout << "corner air: ax " << M.p.ax[corner] << " (eq. 15 over all phases), " << O.p.ax[corner] << " (perPhase) m/s^2\n";
     EXPECT_GT(std::abs(M.p.ax[corner]), 100.0);
     EXPECT_LT(std::abs(O.p.ax[corner]), 0.01 * std::abs(M.p.ax[corner]));
@@ -279,50 +315,20 @@ TEST(RiemannInterface, PerPhaseWallPressureIsEachPhasesOwn)
 // particles next to the interface carry for the air the air's pressure and
 // for the water the water's (the tolerances of the pressureInterpolation test
 // above), while one ghost over all phases (perPhase off) gives both the same
-// value, fitted across the kink of the hydrostatic profile. The wall
-// particles' own pressure (P.p: written, probed) is the ghost over all phases
-// either way, bitwise. The corner air particle's push off the wall falls to
-// below 1 % of the one ghost's.
+// value, fitted across the kink of the hydrostatic profile (more than 50 Pa
+// off the air's at one of them). The wall particles' own pressure (P.p:
+// written, probed) is the ghost over all phases either way, bitwise. The
+// corner air particle's push off the wall falls to below 1 % of the one
+// ghost's.
 TEST(RiemannInterface, MdbcPerPhaseGhostsAreEachPhasesOwn)
 {
-    auto hydrostatic = [](SphSolver& s) {
-        setHydrostatic(s);
-        s.preSolve();
-        s.boundaryPressure();
-        s.forces();
-    };
-    SphSolver mixed = column("Rezavand2020", 14000, {0, -9.81}, "", "type mDBC; perPhase off;");
-    SphSolver own = column("Rezavand2020", 14000, {0, -9.81}, "", "type mDBC;");
-    hydrostatic(mixed);
-    hydrostatic(own);
-    const auto& M = mixed.data();
-    const auto& O = own.data();
-    ASSERT_EQ(M.p.size(), O.p.size());
-    const double h = 1.3 * dx, pTop = 1000 + 1.0 * 9.81 * (H - Hw);
-    int n = 0;
-    double worstMixedAir = 0;
-    for (std::size_t b = 0; b < O.p.size(); ++b)
-    {
-        EXPECT_EQ(O.p.p[b], M.p.p[b]);
-        if (O.p.kind[b] == 0 || O.p.layer[b] != 0 || O.p.x[b] > 0 || std::abs(O.p.y[b] - Hw) > h) continue;
-        ++n;
-        const double air = O.wallP[wallPhaseIndex(b, 1, 2)], water = O.wallP[wallPhaseIndex(b, 0, 2)];
-        const double airRef = 1000 + 1.0 * 9.81 * (H - O.p.y[b]);
-        EXPECT_NEAR(air, airRef, 2.0) << "y " << O.p.y[b];
-        const double hw = Hw - O.p.y[b];
-        EXPECT_NEAR(water, pTop + 1000 * 9.81 * hw, std::max(0.005 * 1000 * 9.81 * std::abs(hw), 1.0)) << "y " << O.p.y[b];
-        EXPECT_EQ(M.wallP[wallPhaseIndex(b, 1, 2)], M.wallP[wallPhaseIndex(b, 0, 2)]);
-        worstMixedAir = std::max(worstMixedAir, std::abs(M.wallP[wallPhaseIndex(b, 1, 2)] - airRef));
-        std::cout << "y " << O.p.y[b] << ": air " << air - airRef << " Pa, water "
-                  << water - (pTop + 1000 * 9.81 * hw) << " Pa off their own; one ghost " << M.wallP[wallPhaseIndex(b, 1, 2)] - airRef
-                  << " Pa off the air's\n";
-    }
-    EXPECT_EQ(n, 2);
-    EXPECT_GT(worstMixedAir, 50.0);
-    std::size_t corner = O.p.size();
-    for (std::size_t i = 0; i < O.p.size(); ++i)
-        if (O.p.kind[i] == 0 && O.p.phase[i] == 1 && O.p.x[i] < dx && std::abs(O.p.y[i] - Hw - 0.5 * dx) < 1e-9) corner = i;
-    ASSERT_LT(corner, O.p.size());
+    const PerPhaseColumns c("type mDBC; perPhase off;", "type mDBC;");
+    const auto& M = c.one.data();
+    const auto& O = c.own.data();
+    double worst = 0;
+    for (const auto& [y, oneOff] : checkInterfaceWall(M, O)) worst = std::max(worst, std::abs(oneOff));
+    EXPECT_GT(worst, 50.0);
+    const std::size_t corner = cornerAir(O);
     std::cout << "corner air: ax " << M.p.ax[corner] << " (one ghost), " << O.p.ax[corner] << " (perPhase) m/s^2\n";
     EXPECT_LT(std::abs(O.p.ax[corner]), 0.01 * std::abs(M.p.ax[corner]));
 }
