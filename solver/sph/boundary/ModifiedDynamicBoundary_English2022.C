@@ -115,7 +115,9 @@ ModifiedDynamicBoundary_English2022::ghost(const SolverData& d, const Kernel& K,
     // the moments of all fluid, and of each phase's (with phaseGhosts); the first summed in the
     // same order either way (P.p bitwise alike with and without perPhase)
     Moments all;
+    all.reset();
     std::array<Moments, maxPhases> M;
+    for (std::size_t k = 0; np > 1 && k < np; ++k) M[k].reset();
     auto add = [](Moments& q, double rx, double ry, double vw, double vfx, double vfy, double pa, double ra) {
         q.A(0, 0) += vw;  q.A(0, 1) -= rx * vw;  q.A(0, 2) -= ry * vw;
         q.A(1, 0) += vfx; q.A(1, 1) -= rx * vfx; q.A(1, 2) -= ry * vfx;

@@ -153,14 +153,21 @@ public:
 
 private:
     //- The corrected system's moments of one set of fluid particles at a ghost
+    //  (left uninitialised by construction, so that the per-phase array costs
+    //  nothing where it is not used: reset() before summing)
     struct Moments
     {
-        Eigen::Matrix3d A = Eigen::Matrix3d::Zero();
-        Eigen::Vector3d rhs = Eigen::Vector3d::Zero();
-        double srho = 0.0;   //!< sum V rho W
+        Eigen::Matrix3d A;
+        Eigen::Vector3d rhs;
+        double srho;   //!< sum V rho W
         //- the range of p_f + rho_f (g - a_w) . (r_b - r_f) over the set (each particle's
         //  pressure carried to the wall particle): the bounds of a phase's own ghost value
-        double lo = std::numeric_limits<double>::infinity(), hi = -std::numeric_limits<double>::infinity();
+        double lo, hi;
+        void reset()
+        {
+            A.setZero(); rhs.setZero(); srho = 0.0;
+            lo = std::numeric_limits<double>::infinity(); hi = -lo;
+        }
     };
     //- What carrying a ghost value back to its wall particle needs
     struct GhostFrame
