@@ -123,3 +123,83 @@ TEST(Mdbc, StillWaterStaysHydrostatic)
     EXPECT_LT(vmax, 0.02 * std::sqrt(9.81 * H));
     std::cout << "mDBC: bottom wall p / rho g H = " << sum / n / ref << ", max speed " << vmax << " m/s\n";
 }
+
+// A phase's own ghost value (perPhase, ModifiedDynamicBoundary_English2022.H) is limited to the
+// range of its particles' pressures carried hydrostatically to the wall particle. Exercised with
+// one phase given as "phase 0 of two" (phase 1 has no particle and takes the value over all, the
+// unlimited one). Hydrostatic water: the limit leaves every first-layer bottom particle within
+// 1 Pa of the unlimited value (the particles' densities differ from rho0 by up to 3e-4, so the
+// carried range misses the exact line by about that share of rho g dr). One noisy particle (the
+// second row above a bottom wall particle's ghost, +20 kPa) tilts the fitted gradient, and
+// carried back over 2 dx the unlimited value leaves the range by more than 1 kPa: the limited
+// one is clamped to the range's end (without the clamp the test fails).
+TEST(Mdbc, PhaseGhostLimitedToItsParticlesCarriedRange)
+{
+    SphSolver s = sphtest::makeTankSolver(0.02, "mDBC");
+    SolverData& d = s.data();
+    prepare(d);
+    auto& P = d.p;
+    for (std::size_t i = 0; i < P.size(); ++i)
+        if (P.isFluid(i)) P.p[i] = d.phases.phases()[0].pressure(d.rhon[i]);   // as preSolve sets them
+    const CubicSpline K(d.schemes.h);
+    const auto m = mdbc();
+    const double sup = CubicSpline::supportFactor * K.h;
+    // [lo, hi] of p_f + rho_f g . (r_b - r_f) over the fluid within the support of b's ghost
+    auto range = [&](std::size_t b) {
+        const double xg = 2 * P.wx[b] - P.x[b], yg = 2 * P.wy[b] - P.y[b];
+        double lo = 1e300, hi = -1e300;
+        for (std::size_t f = 0; f < P.size(); ++f)
+            if (P.isFluid(f) && std::hypot(P.x[f] - xg, P.y[f] - yg) < sup)
+            {
+                const double c = P.p[f] + d.rhon[f] * (d.g[0] * (P.x[b] - P.x[f]) + d.g[1] * (P.y[b] - P.y[f]));
+                lo = std::min(lo, c); hi = std::max(hi, c);
+            }
+        return std::make_pair(lo, hi);
+    };
+    auto bottomWall = [&](double x) {
+        std::size_t best = P.size();
+        for (std::size_t i = 0; i < P.size(); ++i)
+            if (!P.isFluid(i) && P.layer[i] == 0 && P.ny[i] > 0.99
+                && (best == P.size() || std::abs(P.x[i] - x) < std::abs(P.x[best] - x)))
+                best = i;
+        return best;
+    };
+    double limited[2];
+    int checked = 0;
+    for (std::size_t b = 0; b < P.size(); ++b)
+    {
+        if (P.isFluid(b) || P.layer[b] != 0 || P.ny[b] < 0.99 || P.x[b] < 0.06 || P.x[b] > 0.34) continue;
+        const auto g = m.ghost(d, K, b, 2, limited);
+        ASSERT_EQ(g.mode, ModifiedDynamicBoundary_English2022::Ghost::corrected);
+        EXPECT_NEAR(limited[0], g.p, 1.0) << "x " << P.x[b];
+        EXPECT_EQ(limited[1], g.p);   // no particle of phase 1: the value over all
+        ++checked;
+    }
+    EXPECT_GE(checked, 12);
+    // the noisy particle: the fluid particle nearest (x_b, y_g + dx) above the wall particle at x 0.2
+    const std::size_t b0 = bottomWall(0.2);
+    const double xg = 2 * P.wx[b0] - P.x[b0], yg = 2 * P.wy[b0] - P.y[b0];
+    std::size_t f0 = P.size();
+    for (std::size_t f = 0; f < P.size(); ++f)
+        if (P.isFluid(f) && (f0 == P.size() || std::hypot(P.x[f] - xg, P.y[f] - yg - 0.02)
+                                                   < std::hypot(P.x[f0] - xg, P.y[f0] - yg - 0.02)))
+            f0 = f;
+    P.p[f0] += 20000.0;
+    int clamped = 0;
+    for (std::size_t b = 0; b < P.size(); ++b)
+    {
+        if (P.isFluid(b) || P.layer[b] != 0 || P.ny[b] < 0.99 || std::abs(P.x[b] - P.x[b0]) > 0.05) continue;
+        const auto g = m.ghost(d, K, b, 2, limited);
+        const auto [lo, hi] = range(b);
+        EXPECT_GE(limited[0], lo - 1e-9 * std::abs(lo)) << "x " << P.x[b];
+        EXPECT_LE(limited[0], hi + 1e-9 * std::abs(hi)) << "x " << P.x[b];
+        if (g.p < lo - 1000.0 || g.p > hi + 1000.0)
+        {
+            ++clamped;
+            EXPECT_NEAR(limited[0], g.p < lo ? lo : hi, 1e-9 * std::abs(lo)) << "x " << P.x[b];
+            std::cout << "wall particle at x " << P.x[b] << ": unlimited " << g.p << " Pa, carried range [" << lo
+                      << ", " << hi << "], limited " << limited[0] << "\n";
+        }
+    }
+    EXPECT_GE(clamped, 1);
+}

@@ -33,13 +33,13 @@ ModifiedDynamicBoundary_English2022::ModifiedDynamicBoundary_English2022(const D
 
 void ModifiedDynamicBoundary_English2022::init(SolverData& d)
 {
-    nPhases_ = perPhase_ ? d.phases.size() : 1;
+    nPhases_ = perPhase_ && d.multiPhaseRun ? d.phases.size() : 1;
     if (nPhases_ > maxPhases)
         throw FatalError("mDBC boundary: perPhase handles at most " + std::to_string(maxPhases)
                          + " phases, the case has " + std::to_string(nPhases_));
     // measured 2026-12-24: damBreak/zhou1999TwoPhase (dx 0.04, Riemann interface, physical
     // air) diverged at the impact with one ghost over all phases (perPhase off)
-    if (d.phases.size() > 1 && !perPhase_)
+    if (d.multiPhaseRun && !perPhase_)
         warning("boundary type mDBC with perPhase off interpolates one ghost over all phases: on the "
                 "two-phase dam break (damBreak/zhou1999TwoPhase) it diverged at the impact; perPhase on "
                 "(the default) gives each phase its own ghost");
@@ -47,19 +47,7 @@ void ModifiedDynamicBoundary_English2022::init(SolverData& d)
 }
 
 ModifiedDynamicBoundary_English2022::Ghost
-ModifiedDynamicBoundary_English2022::solve(const Moments& M, const GhostFrame& f, bool limited) const
-{
-    Ghost g = solveUnlimited(M, f);
-    if (limited && g.mode != Ghost::dry)
-    {
-        g.p = std::clamp(g.p, M.lo, M.hi);
-        if (g.mode == Ghost::thin) g.p = std::max(f.chi, g.p);
-    }
-    return g;
-}
-
-ModifiedDynamicBoundary_English2022::Ghost
-ModifiedDynamicBoundary_English2022::solveUnlimited(const Moments& M, const GhostFrame& f) const
+ModifiedDynamicBoundary_English2022::solve(const Moments& M, const GhostFrame& f) const
 {
     Ghost g;
     g.volumeSum = M.A(0, 0);
@@ -100,7 +88,7 @@ ModifiedDynamicBoundary_English2022::solveUnlimited(const Moments& M, const Ghos
 template<class Kernel>
 ModifiedDynamicBoundary_English2022::Ghost
 ModifiedDynamicBoundary_English2022::ghost(const SolverData& d, const Kernel& K, std::size_t b, std::size_t nPhases,
-                                           Ghost* phaseGhosts) const
+                                           double* phasePressure) const
 {
     const auto& P = d.p;
     const double* x = P.x.data(); const double* y = P.y.data();
@@ -109,10 +97,10 @@ ModifiedDynamicBoundary_English2022::ghost(const SolverData& d, const Kernel& K,
     const std::int32_t* phase = P.phase.data();
     const double sup = Kernel::supportFactor * K.h, sup2 = sup * sup;
     const double xg = 2.0 * P.wx[b] - x[b], yg = 2.0 * P.wy[b] - y[b];
-    const std::size_t np = phaseGhosts ? nPhases : 1;
+    const std::size_t np = phasePressure ? nPhases : 1;
     const double gx = d.g[0] - P.ax[b], gy = d.g[1] - P.ay[b];   // g - a_w
 
-    // the moments of all fluid, and of each phase's (with phaseGhosts); the first summed in the
+    // the moments of all fluid, and of each phase's (with phasePressure); the first summed in the
     // same order either way (P.p bitwise alike with and without perPhase)
     Moments all;
     all.reset();
@@ -161,8 +149,11 @@ ModifiedDynamicBoundary_English2022::ghost(const SolverData& d, const Kernel& K,
     // noise: see the header); a phase with no particle at the ghost sees the one over all
     for (std::size_t k = 0; k < np; ++k)
     {
+        if (!(M[k].A(0, 0) > 0.0)) { phasePressure[k] = g.p; continue; }
         f.chi = phases[k].chi;
-        phaseGhosts[k] = M[k].A(0, 0) > 0.0 ? solve(M[k], f, true) : g;
+        const Ghost gk = solve(M[k], f);
+        phasePressure[k] = std::clamp(gk.p, M[k].lo, M[k].hi);
+        if (gk.mode == Ghost::thin) phasePressure[k] = std::max(f.chi, phasePressure[k]);
     }
     return g;
 }
@@ -180,9 +171,7 @@ void ModifiedDynamicBoundary_English2022::updateWalls(SolverData& d)
         for (std::size_t w = 0; w < nw; ++w)
         {
             const std::size_t b = static_cast<std::size_t>(idx[wallIds_[w]]);
-            std::array<Ghost, maxPhases> gk;
-            const Ghost g = ghost(d, K, b, np, np > 1 ? gk.data() : nullptr);
-            for (std::size_t k = 0; np > 1 && k < np; ++k) d.wallPhasePressure[wallPhaseIndex(b, k, np)] = gk[k].p;
+            const Ghost g = ghost(d, K, b, np, np > 1 ? &d.wallPhasePressure[wallPhaseIndex(b, 0, np)] : nullptr);
             const Phase& ph = phases[P.phase[b]];
             const double r = g.mode == Ghost::dry ? ph.rho0 : ph.density(g.p);
             P.p[b] = g.p;
@@ -195,8 +184,8 @@ void ModifiedDynamicBoundary_English2022::updateWalls(SolverData& d)
 
 // the kernels' instantiations (for the unit tests; updateWalls makes its own)
 template ModifiedDynamicBoundary_English2022::Ghost
-ModifiedDynamicBoundary_English2022::ghost(const SolverData&, const CubicSpline&, std::size_t, std::size_t, Ghost*) const;
+ModifiedDynamicBoundary_English2022::ghost(const SolverData&, const CubicSpline&, std::size_t, std::size_t, double*) const;
 template ModifiedDynamicBoundary_English2022::Ghost
-ModifiedDynamicBoundary_English2022::ghost(const SolverData&, const WendlandC2&, std::size_t, std::size_t, Ghost*) const;
+ModifiedDynamicBoundary_English2022::ghost(const SolverData&, const WendlandC2&, std::size_t, std::size_t, double*) const;
 
 } // namespace sph

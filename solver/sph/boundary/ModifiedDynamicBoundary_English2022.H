@@ -142,12 +142,12 @@ public:
     double fluidReach(const SolverData& d) const override { return 2.0 * maxWallDepth(d.p) + d.schemes.support(); }
 
     //- The ghost value of wall particle b over all fluid (level-n fluid state,
-    //  current cell list); with phaseGhosts (nPhases entries) also each
-    //  phase's own ghost value (a phase with no particle at the ghost: the one
-    //  over all)
+    //  current cell list); with phasePressure (nPhases entries) also each
+    //  phase's own value, limited to the range of its particles' pressures
+    //  carried to b (a phase with no particle at the ghost: the one over all)
     template<class Kernel>
     Ghost ghost(const SolverData& d, const Kernel& K, std::size_t b, std::size_t nPhases = 1,
-                Ghost* phaseGhosts = nullptr) const;
+                double* phasePressure = nullptr) const;
 
     static constexpr std::size_t maxPhases = 8;
 
@@ -176,10 +176,8 @@ private:
         double dbx = 0.0, dby = 0.0;   //!< r_b - r_g
         double gx = 0.0, gy = 0.0;     //!< g - a_w
     };
-    //- The wall particle's value from one set of moments, with the safeguards;
-    //  limited: within [M.lo, M.hi] (a phase's own ghost)
-    Ghost solve(const Moments& M, const GhostFrame& f, bool limited = false) const;
-    Ghost solveUnlimited(const Moments& M, const GhostFrame& f) const;
+    //- The wall particle's value from one set of moments, with the safeguards
+    Ghost solve(const Moments& M, const GhostFrame& f) const;
 
     Extrapolation extrapolation_ = Extrapolation::gradient;
     bool perPhase_ = true;                //!< each phase its own ghost (two phases)

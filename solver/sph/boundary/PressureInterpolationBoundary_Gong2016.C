@@ -74,7 +74,7 @@ void PressureInterpolationBoundary_Gong2016::init(SolverData& d)
     segP_.assign(segmentIds_.size(), 0.0);
     segRho_.assign(segmentIds_.size(), 0.0);
     segCount_.assign(segmentIds_.size(), 0);
-    nPhases_ = perPhase_ ? d.phases.size() : 1;
+    nPhases_ = perPhase_ && d.multiPhaseRun ? d.phases.size() : 1;
     if (nPhases_ > maxPhases)
         throw FatalError("pressureInterpolation boundary: perPhase handles at most " + std::to_string(maxPhases)
                          + " phases, constant/phaseProperties has " + std::to_string(nPhases_));

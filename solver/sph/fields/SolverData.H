@@ -15,6 +15,7 @@
 #include "SphSchemes.H"
 
 #include <algorithm>
+#include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -114,6 +115,10 @@ struct SolverData
     // Two-phase walls (WallPhaseStates.H): wall particle b as seen by phase k
     // at wallPhaseIndex(b, k, wallPhases); filled only when wallPhases > 1
     std::size_t wallPhases = 1;
+    //- fluid of more than one phase in the run (on any rank), set before the boundary
+    //  treatment's init: a phase listed in constant/phaseProperties without particles
+    //  needs no wall state of its own
+    bool multiPhaseRun = false;
     std::vector<double> wallRho, wallC, wallM, wallP;
     //- Each phase's own wall pressure, at the same index, where the boundary
     //  treatment gives one (pressureInterpolation with perPhase on); empty:
@@ -204,10 +209,14 @@ struct SolverData
         return "";
     }
 
+    //- The per-particle work fields (resized with the particle set: resizeScratch,
+    //  and a parallel run's exchange)
+    std::array<std::vector<double>*, 7> scratchFields() { return {&un, &vn, &rhon, &c, &wax, &way, &wpw}; }
+
     void resizeScratch()
     {
         const std::size_t n = p.size();
-        for (auto* a : {&un, &vn, &rhon, &c, &wax, &way, &wpw}) a->assign(n, 0.0);
+        for (auto* a : scratchFields()) a->assign(n, 0.0);
         indexOfId.assign(std::max(n, nGlobal), -1);
     }
 };

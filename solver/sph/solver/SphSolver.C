@@ -72,11 +72,11 @@ SphSolver::SphSolver(ParticleSet particles, StateInfo info, SphSchemes schemes,
     models_.xsph.u.assign(P.size(), 0.0);
     models_.xsph.v.assign(P.size(), 0.0);
     kNext_.assign(P.size(), 1.0);
+    d_.multiPhaseRun = multiPhase_ = d_.comm ? d_.comm->anyAll(d_.multiPhase()) : d_.multiPhase();
     models_.boundary->init(d_);
     models_.guard.init(d_);
 
     for (const auto& ph : d_.phases.phases()) laminar_ = laminar_ || ph.nu > 0.0;
-    multiPhase_ = d_.comm ? d_.comm->anyAll(d_.multiPhase()) : d_.multiPhase();
     // The sane density range of each phase: where its EOS term (rho/rho0)^gamma stays within
     // [2^-7, 2^7], i.e. [0.5, 2] x rho0 for the water's gamma 7 (pressures from -B to 127 B:
     // nothing a weakly compressible run reaches unless it diverged). For an air of gamma 1.4
@@ -162,7 +162,7 @@ void SphSolver::exchange()
     for (const auto id : d_.p.id) d_.indexOfId[static_cast<std::size_t>(id)] = -1;
     exchangeParticles(d_, *decomposition_, haloDepth_);
     const std::size_t n = d_.p.size();
-    for (auto* a : {&d_.un, &d_.vn, &d_.rhon, &d_.c, &d_.wax, &d_.way, &d_.wpw}) a->resize(n);
+    for (auto* a : d_.scratchFields()) a->resize(n);
     models_.xsph.u.assign(n, 0.0);
     models_.xsph.v.assign(n, 0.0);
     kNext_.assign(n, 1.0);
