@@ -13,7 +13,8 @@ prepareCase damBreak/zhou1999 "$c"
 # the paper's wall (eq. 15), as the tolerances above were measured with it; the tutorial's own
 # wall (mDBC + mirrorVelocity) is tested at dx 0.02 by zhou1999WallPressure.sh (at dx 0.04 it
 # reads H1 0.121 H, H2 0.082 H: the coarse flow's 3-5 particles and the wall's support)
-variant "$c" sphSchemes "particleSpacing 0.04; boundary { type pressureInterpolation; mirrorVelocity off; }"
+variant "$c" sphSchemes "particleSpacing 0.04; #remove boundary
+boundary { type pressureInterpolation; }"
 variant "$c" controlDict "endTime 1.484;"
 runCase "$c"
 

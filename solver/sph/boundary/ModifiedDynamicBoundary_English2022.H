@@ -26,6 +26,18 @@
 
   with rho_g the Shepard mean of the fluid's density at g and a_w the wall
   particle's prescribed acceleration. Its density is its phase's EOS at p_b.
+  (DualSPHysics 5.4's mDBC2 clones so, with rho0 and the normal part of
+  r_b - r_g; its first mDBC used the gradient.) Why the carry matters with
+  mirrorVelocity: a fluid particle above the ghost at a higher pressure than
+  its neighbours tilts the fitted gradient, and carried back over 2 d the
+  wall reads lower, into tension where the particle pushes (unit test
+  Mdbc.PhaseGhostLimitedToItsParticlesCarriedRange: +20 kPa on one particle,
+  the wall at -3.3 kPa). On damBreak/zhou1999 at dx 0.01 a thin film on the
+  left wall rang so (its particle at +-1.5 MPa, the walls following it) until
+  one of three runs diverged (t* 7.94); from the same state the hydrostatic
+  carry damped the ringing within 0.005 s, and its three runs reached t* 8
+  (README "Accuracy", 2026-12-25). The tutorial takes hydrostatic; the
+  default stays the paper's gradient.
 
   Safeguards, as DualSPHysics has them (JSphCpu_mdbc.cpp):
   - a ghost with no fluid in its support: the wall particle is switched
