@@ -167,6 +167,47 @@ TEST(Solver, MirroredWallVelocityDoublesTheWallShareOfContinuity)
     EXPECT_THROW(sphtest::makeTankSolver(0.02, "dynamic; mirrorVelocity on"), FatalError);
 }
 
+// boundary { mirrorPressure on; } (WallMirrorState.H): every fluid particle sees its wall
+// neighbours in its own state carried to them, so its rates no longer depend on the wall
+// particles' pressures: the same step's accelerations and density rates with mDBC,
+// Adami2012 and pressureInterpolation (whose wall pressures differ by up to hundreds of Pa)
+// agree exactly, where without it they differ; with mirrorVelocity the still column stays
+// hydrostatic and at rest (the tolerances of expectStillHydrostatic: the wall particles'
+// written pressure is still mDBC's); dynamic refuses it.
+TEST(Solver, MirrorPressureSeesTheWallInTheParticlesOwnState)
+{
+    for (const bool mirror : {false, true})
+    {
+        std::vector<double> ay[3], drho[3];
+        const char* types[3] = {"mDBC", "Adami2012", "pressureInterpolation"};
+        for (int k = 0; k < 3; ++k)
+        {
+            SphSolver s = sphtest::makeTankSolver(0.02, std::string(types[k]) + "; mirrorVelocity on; mirrorPressure "
+                                                            + (mirror ? "on" : "off"));
+            auto& P = const_cast<ParticleSet&>(s.particles());
+            for (std::size_t i = 0; i < P.size(); ++i)
+                if (P.kind[i] == 0) { P.u[i] = 0.05 * std::sin(37.0 * P.x[i]); P.v[i] = -0.1; }
+            s.preSolve();
+            s.boundaryPressure();
+            s.forces();
+            for (std::size_t i = 0; i < P.size(); ++i)
+                if (P.kind[i] == 0) { ay[k].push_back(P.ay[i]); drho[k].push_back(P.drho[i]); }
+        }
+        double diff = 0;
+        for (int k = 1; k < 3; ++k)
+            for (std::size_t i = 0; i < ay[0].size(); ++i)
+                diff = std::max({diff, std::abs(ay[k][i] - ay[0][i]), std::abs(drho[k][i] - drho[0][i])});
+        if (mirror) { EXPECT_EQ(diff, 0.0); }
+        else { EXPECT_GT(diff, 1.0); }
+    }
+    SphSolver s = sphtest::makeTankSolver(0.02, "mDBC; mirrorVelocity on; mirrorPressure on");
+    sphtest::runTo(s, 1.0);
+    expectStillHydrostatic(s);
+    std::cout << "mDBC + mirrorVelocity + mirrorPressure: bottom wall p / rho g H = "
+              << bottomWallPressure(s, 0.4) / (1000 * 9.81 * 0.3) << ", max speed " << maxFluidSpeed(s) << " m/s\n";
+    EXPECT_THROW(sphtest::makeTankSolver(0.02, "dynamic; mirrorPressure on"), FatalError);
+}
+
 // boundary { noSlip on; }: the artificial viscosity sees wall neighbours at the mirrored
 // velocity, so its part of what the walls give the fluid doubles exactly. The water moves at
 // (0.1, -0.1) m/s (into the floor: Pi acts); the pressures are those of the water at rest (they

@@ -46,7 +46,8 @@ std::unique_ptr<BoundaryTreatment> BoundaryTreatment::New(const Dictionary& sphS
     {
         b->setMirrorVelocity(d->getOrDefault<bool>("mirrorVelocity", false));
         b->setNoSlip(d->getOrDefault<bool>("noSlip", false));
-        for (const char* key : {"mirrorVelocity", "noSlip"})
+        b->setMirrorPressure(d->getOrDefault<bool>("mirrorPressure", false));
+        for (const char* key : {"mirrorVelocity", "noSlip", "mirrorPressure"})
             if (d->getOrDefault<bool>(key, false) && b->wallsIntegrateDensity())
                 d->fatal(key, "not with boundary type " + b->name()
                                   + ": its wall particles follow their own continuity equation");

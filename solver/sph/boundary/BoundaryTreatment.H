@@ -15,7 +15,8 @@
   Each treatment reads its own coefficients from the `boundary` dictionary
   in its constructor (and owns their defaults); `minWallDistance` there is
   WallPenetrationGuard's, whatever the type, `mirrorVelocity` (below)
-  the continuity equation's and `noSlip` the viscous terms'. A treatment whose wall
+  the continuity equation's, `mirrorPressure` the pairs' wall state and
+  `noSlip` the viscous terms'. A treatment whose wall
   particles follow the continuity equation says so (wallsIntegrateDensity):
   the pair loop then sums continuity for them too (ContinuityWithWalls).
 
@@ -41,7 +42,10 @@ public:
     //- type -> constructor, one line per treatment (BoundaryTreatment.C)
     static const Table& table();
     //- The keys of `boundary` that belong to no treatment
-    static std::vector<std::string> commonKeys() { return {"type", "minWallDistance", "mirrorVelocity", "noSlip"}; }
+    static std::vector<std::string> commonKeys()
+    {
+        return {"type", "minWallDistance", "mirrorVelocity", "mirrorPressure", "noSlip"};
+    }
     //- The treatment of `boundary` in system/sphSchemes (the default
     //  treatment if there is none), its coefficients read and checked
     static std::unique_ptr<BoundaryTreatment> New(const Dictionary& sphSchemes);
@@ -73,6 +77,13 @@ public:
     //  refused with dynamic as mirrorVelocity
     bool noSlip() const { return noSlip_; }
     void setNoSlip(bool on) { noSlip_ = on; }
+    //- boundary { mirrorPressure on; } (common key, default off: the pair sees the
+    //  treatment's wall pressure): a fluid particle sees each wall neighbour in its
+    //  own state carried to it, P_a + rho_a (g - a_w) . (r_b - r_a) (WallMirrorState.H,
+    //  the energy-consistent partner of mirrorVelocity); the treatment still sets the
+    //  wall particles' own (written, probed) pressure. Refused with dynamic as mirrorVelocity
+    bool mirrorPressure() const { return mirrorPressure_; }
+    void setMirrorPressure(bool on) { mirrorPressure_ = on; }
 
 protected:
     //- The ids of every wall and body particle, sorted (treatments that visit
@@ -84,6 +95,7 @@ protected:
 private:
     bool mirrorVelocity_ = false;
     bool noSlip_ = false;
+    bool mirrorPressure_ = false;
 };
 
 } // namespace sph

@@ -41,6 +41,7 @@
 #pragma once
 
 #include "PairLoop.H"
+#include "WallMirrorState.H"
 
 namespace sph
 {
@@ -52,17 +53,28 @@ struct Continuity
 
     double* drho;
     double wallExtra;   //!< 1: mirrored wall velocity (u_ab doubled for wall neighbours), 0: the paper's
+    bool mirrorPressure = false;   //!< boundary mirrorPressure: wall pairs in a's own state (WallMirrorState.H)
+    WallMirrorState mirror;
 
-    explicit Continuity(SolverData& d, bool mirrorWallVelocity = false)
-    :   drho(d.p.drho.data()), wallExtra(mirrorWallVelocity ? 1.0 : 0.0) {}
+    explicit Continuity(SolverData& d, bool mirrorWallVelocity = false, bool mirrorWallPressure = false)
+    :   drho(d.p.drho.data()), wallExtra(mirrorWallVelocity ? 1.0 : 0.0), mirrorPressure(mirrorWallPressure)
+    {
+        if (mirrorPressure) mirror = WallMirrorState(d);
+    }
 
-    SPH_PAIR_INLINE void pair(const PairParticle&, const Pair& q, Local& l, SharedSums&) const
+    SPH_PAIR_INLINE void pair(const PairParticle& a, Pair& q, Local& l, SharedSums&) const
     {
         // (m_b/rho_b) u_ab . grad W, grad W = F r_ab; a (fluid: onWalls false) particle's
         // wall neighbour mirrored: u_ab = 2 (u_a - u_w)
-        const double w = q.mb / q.rb * q.F * q.urdot;
-        l.sum += w;
-        if (q.wall) l.sum += wallExtra * w;   // fluid pairs pay no multiply (benchmark: 5.5 % with one)
+        if (q.wall)   // fluid pairs pay no multiply (benchmark: 5.5 % with one)
+        {
+            if (mirrorPressure) mirror.apply(a, q);   // before this and every later term reads q
+            const double w = q.mb / q.rb * q.F * q.urdot;
+            l.sum += w;
+            l.sum += wallExtra * w;
+        }
+        else
+            l.sum += q.mb / q.rb * q.F * q.urdot;
     }
     SPH_PAIR_INLINE void fluid(const PairParticle& a, const Local& l) const { drho[a.i] = a.rho * l.sum; }
     SPH_PAIR_INLINE void wall(const PairParticle& a, const Local&) const { drho[a.i] = 0.0; }

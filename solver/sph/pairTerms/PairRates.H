@@ -35,6 +35,7 @@ struct PairTermSelection
     bool wallContinuity = false;    //!< walls follow continuity (dynamic boundary)
     bool mirrorWallVelocity = false; //!< continuity sees walls at the mirrored velocity (boundary mirrorVelocity)
     bool noSlipWalls = false;       //!< the viscous terms see walls at the mirrored velocity (boundary noSlip)
+    bool mirrorWallPressure = false; //!< fluid sees walls in its own state carried to them (boundary mirrorPressure)
     bool wallLoads = false;         //!< loads on bodies or patches (WallLoads: d.nLoadSlots > 0)
     //- artificial viscosity (always), its switch if viscosity->switched()
     const ArtificialViscosity::Coefficients* viscosity = nullptr;

@@ -101,7 +101,7 @@ void computePairRates(SolverData& d, const Kernel& K, const PairTermSelection& s
     const auto makeCount = [&] { return LightPhaseCount<Kernel>(K, *s.lightCount); };
     compose([&](const auto&... terms) { pairLoop(d, K, terms...); }, std::tuple<>{},
             Optional{s.wallPhaseStates, [&] { return WallPhaseStatesTerm(d); }},
-            Either{s.wallContinuity, [&] { return ContinuityWithWalls(d); }, [&] { return Continuity(d, s.mirrorWallVelocity); }},
+            Either{s.wallContinuity, [&] { return ContinuityWithWalls(d); }, [&] { return Continuity(d, s.mirrorWallVelocity, s.mirrorWallPressure); }},
             Always{[&] { return ArtificialViscosity(d, h, av, s.noSlipWalls); }},
             Optional{s.laminar != nullptr, [&] { return LaminarViscosity(d, h, *s.laminar, s.noSlipWalls); }},
             Always{[&] { return PressureGradient(d); }},

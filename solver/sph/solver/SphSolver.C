@@ -342,6 +342,7 @@ void SphSolver::forces()
     terms.wallContinuity = models_.boundary->wallsIntegrateDensity();
     terms.mirrorWallVelocity = models_.boundary->mirrorVelocity();
     terms.noSlipWalls = models_.boundary->noSlip();
+    terms.mirrorWallPressure = models_.boundary->mirrorPressure();
     terms.laminar = laminar_ ? models_.laminar.get() : nullptr;
     terms.wallLoads = d_.nLoadSlots > 0;
     terms.viscosity = models_.viscosity.get();
