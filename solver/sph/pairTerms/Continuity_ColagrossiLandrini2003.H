@@ -66,15 +66,10 @@ struct Continuity
     {
         // (m_b/rho_b) u_ab . grad W, grad W = F r_ab; a (fluid: onWalls false) particle's
         // wall neighbour mirrored: u_ab = 2 (u_a - u_w)
-        if (q.wall)   // fluid pairs pay no multiply (benchmark: 5.5 % with one)
-        {
-            if (mirrorPressure) mirror.apply(a, q);   // before this and every later term reads q
-            const double w = q.mb / q.rb * q.F * q.urdot;
-            l.sum += w;
-            l.sum += wallExtra * w;
-        }
-        else
-            l.sum += q.mb / q.rb * q.F * q.urdot;
+        if (mirrorPressure && q.wall) mirror.apply(a, q);   // before this and every later term reads q
+        const double w = q.mb / q.rb * q.F * q.urdot;
+        l.sum += w;
+        if (q.wall) l.sum += wallExtra * w;   // fluid pairs pay no multiply (benchmark: 5.5 % with one)
     }
     SPH_PAIR_INLINE void fluid(const PairParticle& a, const Local& l) const { drho[a.i] = a.rho * l.sum; }
     SPH_PAIR_INLINE void wall(const PairParticle& a, const Local&) const { drho[a.i] = 0.0; }
