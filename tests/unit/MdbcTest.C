@@ -128,8 +128,10 @@ TEST(Mdbc, StillWaterStaysHydrostatic)
 // range of its particles' pressures carried hydrostatically to the wall particle. Exercised with
 // one phase given as "phase 0 of two" (phase 1 has no particle and takes the value over all, the
 // unlimited one). Hydrostatic water: the limit leaves every first-layer bottom particle within
-// 1 Pa of the unlimited value (the particles' densities differ from rho0 by up to 3e-4, so the
-// carried range misses the exact line by about that share of rho g dr). One noisy particle (the
+// 1 Pa of the unlimited value (measured 0.88 Pa, computed: the fixture's pressures follow
+// rho0 g (H - y) while its bottom row's density is 4.5e-3 above rho0 (c0 25 m/s), so that
+// row's pressure carried dx down to the wall lies (rho - rho0) g dx = 0.88 Pa above the
+// exact line, and the clamp lifts the wall to it). One noisy particle (the
 // second row above a bottom wall particle's ghost, +20 kPa) tilts the fitted gradient, and
 // carried back over 2 dx the unlimited value leaves the range by more than 1 kPa: the limited
 // one is clamped to the range's end (without the clamp the test fails).

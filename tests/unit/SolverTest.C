@@ -170,8 +170,9 @@ TEST(Solver, MirroredWallVelocityDoublesTheWallShareOfContinuity)
 // boundary { mirrorPressure on; } (WallMirrorState.H): every fluid particle sees its wall
 // neighbours in its own state carried to them, so its rates no longer depend on the wall
 // particles' pressures: the same step's accelerations and density rates with mDBC,
-// Adami2012 and pressureInterpolation (whose wall pressures differ by up to hundreds of Pa)
-// agree exactly, where without it they differ; with mirrorVelocity the still column stays
+// Adami2012 and pressureInterpolation agree exactly, where without it they differ by up to
+// 2.8 (m/s^2 in a_y, kg/m^3/s in the density rate; measured; the check asks for more than 1,
+// far above rounding); with mirrorVelocity the still column stays
 // hydrostatic and at rest (the tolerances of expectStillHydrostatic: the wall particles'
 // written pressure is still mDBC's); dynamic refuses it.
 TEST(Solver, MirrorPressureSeesTheWallInTheParticlesOwnState)

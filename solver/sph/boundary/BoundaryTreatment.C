@@ -4,6 +4,7 @@
 #include "ExtrapolationBoundary_Adami2012.H"
 #include "ModifiedDynamicBoundary_English2022.H"
 #include "PressureInterpolationBoundary_Gong2016.H"
+#include "Log.H"
 
 #include <algorithm>
 #include <cmath>
@@ -47,6 +48,10 @@ std::unique_ptr<BoundaryTreatment> BoundaryTreatment::New(const Dictionary& sphS
         b->setMirrorVelocity(d->getOrDefault<bool>("mirrorVelocity", false));
         b->setNoSlip(d->getOrDefault<bool>("noSlip", false));
         b->setMirrorPressure(d->getOrDefault<bool>("mirrorPressure", false));
+        if (b->mirrorPressure() && !b->mirrorVelocity())
+            warning(d->file() + ": boundary/mirrorPressure without mirrorVelocity: the walls' part of continuity "
+                    "then counts u_ab once, and the mirrored pressure is energy-consistent only with the "
+                    "mirrored velocity (WallMirrorState.H); untested without it");
         for (const char* key : {"mirrorVelocity", "noSlip", "mirrorPressure"})
             if (d->getOrDefault<bool>(key, false) && b->wallsIntegrateDensity())
                 d->fatal(key, "not with boundary type " + b->name()

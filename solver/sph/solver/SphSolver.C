@@ -72,7 +72,7 @@ SphSolver::SphSolver(ParticleSet particles, StateInfo info, SphSchemes schemes,
     models_.xsph.u.assign(P.size(), 0.0);
     models_.xsph.v.assign(P.size(), 0.0);
     kNext_.assign(P.size(), 1.0);
-    d_.multiPhaseRun = multiPhase_ = d_.comm ? d_.comm->anyAll(d_.multiPhase()) : d_.multiPhase();
+    d_.multiPhaseRun = d_.comm ? d_.comm->anyAll(d_.multiPhase()) : d_.multiPhase();
     models_.boundary->init(d_);
     models_.guard.init(d_);
 
@@ -332,13 +332,13 @@ void SphSolver::preSolve()
 void SphSolver::boundaryPressure()
 {
     models_.boundary->updateWalls(d_);
-    if (multiPhase_) updateWallPhaseStates(d_);   // fluid of more than one phase
+    if (d_.multiPhaseRun) updateWallPhaseStates(d_);   // fluid of more than one phase
 }
 
 void SphSolver::forces()
 {
     PairTermSelection terms;
-    terms.wallPhaseStates = multiPhase_;
+    terms.wallPhaseStates = d_.multiPhaseRun;
     terms.wallContinuity = models_.boundary->wallsIntegrateDensity();
     terms.mirrorWallVelocity = models_.boundary->mirrorVelocity();
     terms.noSlipWalls = models_.boundary->noSlip();
@@ -347,10 +347,10 @@ void SphSolver::forces()
     terms.wallLoads = d_.nLoadSlots > 0;
     terms.viscosity = models_.viscosity.get();
     terms.diffusion = models_.diffusion.get();
-    terms.riemannInterface = multiPhase_ ? models_.interface.get() : nullptr;
+    terms.riemannInterface = d_.multiPhaseRun ? models_.interface.get() : nullptr;
     terms.xsph = &models_.xsph;
     terms.kNext = kNext_.data();
-    terms.lightCount = multiPhase_ ? models_.reinit->pairLoopCounts(d_) : nullptr;
+    terms.lightCount = d_.multiPhaseRun ? models_.reinit->pairLoopCounts(d_) : nullptr;
     // without the switch every particle has k = 1 (the constant-coefficient viscosity)
     if (!models_.viscosity->switched()) std::fill(kNext_.begin(), kNext_.end(), 1.0);
     withKernel(d_.schemes.kernel, d_.schemes.h, [&](const auto& K) { computePairRates(d_, K, terms); });

@@ -77,7 +77,6 @@ class SphSolver
     PrescribedMotion motion_;
     RigidBodies bodies_;
     std::vector<double> densityMin_, densityMax_;   //!< sane range of rho/rho0 per phase (constructor)
-    bool multiPhase_ = false;   //!< the fluid has particles of more than one phase
     bool laminar_ = false;   //!< a phase has nu > 0 (laminar viscosity in the pair loop)
 
     std::vector<std::string> loadedPatches_;   //!< requestPatchLoads
