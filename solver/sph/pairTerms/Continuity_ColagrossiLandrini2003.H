@@ -53,20 +53,18 @@ struct Continuity
 
     double* drho;
     double wallExtra;   //!< 1: mirrored wall velocity (u_ab doubled for wall neighbours), 0: the paper's
-    bool mirrorPressure = false;   //!< boundary mirrorPressure: wall pairs in a's own state (WallMirrorState.H)
-    WallMirrorState mirror;
+    //- boundary mirrorPressure: wall pairs in a's own state (WallMirrorState.H), else null (one
+    //  pointer: the two-phase loop measured 0.9 x with the state held by value)
+    const WallMirrorState* mirror = nullptr;
 
-    explicit Continuity(SolverData& d, bool mirrorWallVelocity = false, bool mirrorWallPressure = false)
-    :   drho(d.p.drho.data()), wallExtra(mirrorWallVelocity ? 1.0 : 0.0), mirrorPressure(mirrorWallPressure)
-    {
-        if (mirrorPressure) mirror = WallMirrorState(d);
-    }
+    explicit Continuity(SolverData& d, bool mirrorWallVelocity = false, const WallMirrorState* mirrorState = nullptr)
+    :   drho(d.p.drho.data()), wallExtra(mirrorWallVelocity ? 1.0 : 0.0), mirror(mirrorState) {}
 
     SPH_PAIR_INLINE void pair(const PairParticle& a, Pair& q, Local& l, SharedSums&) const
     {
         // (m_b/rho_b) u_ab . grad W, grad W = F r_ab; a (fluid: onWalls false) particle's
         // wall neighbour mirrored: u_ab = 2 (u_a - u_w)
-        if (mirrorPressure && q.wall) mirror.apply(a, q);   // before this and every later term reads q
+        if (mirror && q.wall) mirror->apply(a, q);   // before this and every later term reads q
         const double w = q.mb / q.rb * q.F * q.urdot;
         l.sum += w;
         if (q.wall) l.sum += wallExtra * w;   // fluid pairs pay no multiply (benchmark: 5.5 % with one)

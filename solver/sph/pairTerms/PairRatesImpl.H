@@ -99,9 +99,11 @@ void computePairRates(SolverData& d, const Kernel& K, const PairTermSelection& s
     const ArtificialViscosity::Coefficients& av = *s.viscosity;
     const auto makeRiemann = [&] { return RiemannInterface(d); };
     const auto makeCount = [&] { return LightPhaseCount<Kernel>(K, *s.lightCount); };
+    const WallMirrorState mirrorState(d);   // boundary mirrorPressure
+    const WallMirrorState* mirror = s.mirrorWallPressure ? &mirrorState : nullptr;
     compose([&](const auto&... terms) { pairLoop(d, K, terms...); }, std::tuple<>{},
             Optional{s.wallPhaseStates, [&] { return WallPhaseStatesTerm(d); }},
-            Either{s.wallContinuity, [&] { return ContinuityWithWalls(d); }, [&] { return Continuity(d, s.mirrorWallVelocity, s.mirrorWallPressure); }},
+            Either{s.wallContinuity, [&] { return ContinuityWithWalls(d); }, [&] { return Continuity(d, s.mirrorWallVelocity, mirror); }},
             Always{[&] { return ArtificialViscosity(d, h, av, s.noSlipWalls); }},
             Optional{s.laminar != nullptr, [&] { return LaminarViscosity(d, h, *s.laminar, s.noSlipWalls); }},
             Always{[&] { return PressureGradient(d); }},

@@ -43,7 +43,6 @@ struct WallMirrorState
     const double* ax = nullptr;   //!< the wall particles' prescribed accelerations a_w
     const double* ay = nullptr;
 
-    WallMirrorState() = default;
     explicit WallMirrorState(const SolverData& d)
     :   gx(d.g[0]), gy(d.g[1]), ax(d.p.ax.data()), ay(d.p.ay.data())
     {}
