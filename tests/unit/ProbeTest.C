@@ -541,6 +541,44 @@ TEST(WaveGauges, FromBottomColumnFilmAndJet)
     EXPECT_NEAR(gaugesOf(l, 1).lastValues()[0], H + 0.1 + 4 * dx, 0.25 * dx) << "fromTop sees the blob";
 }
 
+// scan wetLength (a resistance wave probe: floor + the length of line in water). On a floor:
+// a column 0.15 m deep with a slab 0.25-0.35 m above it (an air cavity of 0.1 m between,
+// a crest over entrained air) reads 0.15 + 0.10 = 0.25 within dx/2 (each of the three faces is
+// a C = 0.5 crossing on a lattice, within dx/4 each: FlatSurface; measured 0.002 dx), where
+// fromBottom reads the column (0.15) and fromTop the slab's top (0.35); a plain column reads
+// its depth as the other scans do (within dx/4); a film one particle thick reads dx (the
+// floor's zone walks the particles, as fromBottom); single spray particles 0.1 m above the
+// column (colour 0.27 < 0.5) do not count; a dry line reads the floor.
+TEST(WaveGauges, WetLengthCountsWaterOverACavity)
+{
+    TmpDir tmp("sphProbeTest");
+    SolverData d = emptyData();
+    addBottomWall(d, 1.0, 0.35);
+    auto lattice = [&](double x0, double x1, double y0, double y1) {
+        for (int j = static_cast<int>(std::lround(y0 / dx)); j < std::lround(y1 / dx); ++j)
+            for (int i = static_cast<int>(std::lround(x0 / dx)); i < std::lround(x1 / dx); ++i)
+                d.p.push((i + 0.5) * dx, (j + 0.5) * dx, rho0 * dx * dx, rho0, ParticleKind::fluid, 0);
+    };
+    lattice(0.0, 0.3, 0.0, 0.15);     // column
+    lattice(0.0, 0.3, 0.25, 0.35);    // slab over the cavity
+    lattice(0.3, 0.6, 0.0, 0.15);     // plain column
+    lattice(0.6, 0.8, 0.0, dx);       // film
+    for (int i = 0; i < 3; ++i) d.p.push(0.45 + 0.1 * i, 0.25, rho0 * dx * dx, rho0, ParticleKind::fluid, 0);  // spray
+    auto l = build("w { type waveGauges; x (0.15 0.45 0.7 0.9); yRange (0 0.6); scan wetLength; }"
+                   "b { type waveGauges; x (0.15); yRange (0 0.6); scan fromBottom; }"
+                   "t { type waveGauges; x (0.15); yRange (0 0.6); }", d, tmp.path);
+    l.execute(d, true);
+    const auto& v = gaugesOf(l, 0).lastValues();
+    EXPECT_NEAR(v[0], 0.25, 0.5 * dx) << "column + slab over the cavity";
+    EXPECT_NEAR(v[1], 0.15, 0.25 * dx) << "plain column, spray above it";
+    EXPECT_NEAR(v[2], dx, 1e-12) << "one-particle film";
+    EXPECT_NEAR(v[3], 0.0, 1e-12) << "dry: the floor";
+    EXPECT_NEAR(gaugesOf(l, 1).lastValues()[0], 0.15, 0.25 * dx) << "fromBottom: the column";
+    EXPECT_NEAR(gaugesOf(l, 2).lastValues()[0], 0.35, 0.25 * dx) << "fromTop: the slab's top";
+    const std::string text = slurp(tmp.path / "postProcessing" / "w" / "0" / "height");
+    EXPECT_NE(text.find("wetted length"), std::string::npos) << text;
+}
+
 // frame tank: a tank rolled by theta(1 s) = 0.3 sin(1) = 0.252 rad about
 // (0.25, 0) (fluid, walls, foot points and normals turned rigidly, as the
 // solver's walls are). In the tank frame the particles are the original

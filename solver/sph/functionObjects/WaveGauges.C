@@ -107,7 +107,8 @@ WaveGauges::WaveGauges(const std::string& name, const Dictionary& dict, const So
         if (!std::isfinite(g.x) || !std::isfinite(g.ymin) || !std::isfinite(g.ymax))
             dict.fatal(locs ? "gaugeLocations" : "x", "gauge positions must be finite");
 
-    fromBottom_ = dict.getChoiceOrDefault("scan", {"fromTop", "fromBottom"}, "fromTop") == "fromBottom";
+    const std::string scan = dict.getChoiceOrDefault("scan", {"fromTop", "fromBottom", "wetLength"}, "fromTop");
+    scan_ = scan == "fromBottom" ? Scan::fromBottom : scan == "wetLength" ? Scan::wetLength : Scan::fromTop;
     phase_ = readPhase(dict, d, d.phases.liquid());
 
     std::vector<std::string> header, cols;
@@ -131,10 +132,11 @@ WaveGauges::WaveGauges(const std::string& name, const Dictionary& dict, const So
         cols.push_back(std::to_string(i));
     }
     if (frame_.isTank()) header.push_back("Gauges and elevations in the tank frame" + frame_.headerNote());
-    header.push_back("Free-surface elevation y [m] where the colour of "
-                     + (phase_ >= 0 && d.phases.size() > 0 ? "phase " + d.phases[static_cast<std::size_t>(phase_)].name
-                                                           : std::string("the fluid"))
-                     + " is 0.5");
+    const std::string of = phase_ >= 0 && d.phases.size() > 0 ? "phase " + d.phases[static_cast<std::size_t>(phase_)].name
+                                                              : std::string("the fluid");
+    header.push_back(scan_ == Scan::wetLength
+                         ? "Floor plus the wetted length of the line y [m]: where the colour of " + of + " is >= 0.5"
+                         : "Free-surface elevation y [m] where the colour of " + of + " is 0.5");
     table_ = &addTable("height", header, cols);
     values_.assign(gauges_.size(), std::numeric_limits<double>::quiet_NaN());
 }
@@ -240,6 +242,29 @@ double scanFromTop(const Colour& colour, double x, double y0, double y1, double 
     return topOfStretch;                     // nothing wet below the top stretch (or NaN: dry)
 }
 
+//- scan wetLength above the floor's zone: the length of [ys, y1] where colour(x, y) >= 0.5,
+//  sampled every dy (the last sample at y1), each crossing interpolated linearly
+template<class Colour>
+double wetLengthAbove(const Colour& colour, double x, double ys, double y1, double dy)
+{
+    double length = 0.0, yPrev = ys, cPrev = colour(x, ys);
+    while (yPrev < y1)
+    {
+        const double y = std::min(y1, yPrev + dy);
+        const double c = colour(x, y);
+        const bool wetPrev = cPrev >= 0.5, wet = c >= 0.5;
+        if (wetPrev && wet) length += y - yPrev;
+        else if (wetPrev != wet)
+        {
+            const double t = (0.5 - cPrev) / (c - cPrev);   // the crossing, a fraction of the interval
+            length += (wetPrev ? t : 1.0 - t) * (y - yPrev);
+        }
+        yPrev = y;
+        cPrev = c;
+    }
+    return length;
+}
+
 } // namespace
 
 void WaveGauges::sample(const SolverData& d)
@@ -271,7 +296,18 @@ void WaveGauges::sample(const SolverData& d)
             const double y0 = g.autoRange ? ylo : g.ymin, y1 = g.autoRange ? yhi : g.ymax;
             const auto dry = [&] { return floorUnder(p, toFrame, g.x, y0, y1, sc.dx); };
             double elevation = std::numeric_limits<double>::quiet_NaN();   // dry until found
-            if (fromBottom_)
+            if (scan_ == Scan::wetLength)
+            {
+                // the floor's zone (the colour truncated within the support above the floor):
+                // the column standing on it, walked up by particles; above it, the colour
+                const double yF = dry();
+                const double top = connectedColumnTop(g.x, yF, y1, sc.dx);
+                const double zone = std::min(yF + sc.support, y1);
+                const double inZone = top > yF ? std::min(top + 0.5 * sc.dx, zone) - yF : 0.0;
+                values_[gi] = std::min(y1, yF + inZone + wetLengthAbove(colour, g.x, zone, y1, dy));
+                continue;
+            }
+            if (scan_ == Scan::fromBottom)
             {
                 const double top = connectedColumnTop(g.x, y0, y1, sc.dx);
                 double e = top <= y0 ? dry() : std::min(top + 0.5 * sc.dx, y1);

@@ -28,8 +28,8 @@
   goes on under that gap (before 2026-12-24 such a gauge read the lid).
 
   `scan fromBottom;` instead gives the top of the water column standing on
-  the gauge's foot, as a resistance wave probe whose wetted length starts at
-  the floor: the particles of the phase within 1.5 dx of the line are
+  the gauge's foot (water connected to the floor; a cavity in the column
+  ends it, wetLength below does not): the particles of the phase within 1.5 dx of the line are
   walked up from ymin while the vertical gaps stay below 2 dx; the column's
   top is that top particle's y + dx/2, refined to the C = 0.5 crossing just
   above it where the column is deeper than 2h (there the floor no longer
@@ -37,6 +37,23 @@
   falling jets of a dam break) and sees thin layers down to one particle,
   which the floor-truncated colour function misses. No particle within
   1.5 dx of ymin is dry (the floor, below).
+
+  `scan wetLength;` instead gives the floor plus the wetted length of the
+  line, as a resistance (wire) wave probe measures it: its conductance
+  grows with the length of wire in water, wherever along the wire that
+  water is, so a crest over an air cavity counts with its thickness and the
+  cavity does not (OpenFOAM's interfaceHeight integrates the volume
+  fraction along its line for the same reason). The length is the column
+  standing on the floor up to the kernel support above the floor (the
+  particles walked up as fromBottom does: there the colour is truncated by
+  the floor), plus, above that, every stretch where C >= 0.5 (the samples
+  dx/4 apart, each crossing interpolated). A flat surface reads its
+  elevation (as fromTop); spray below C 0.5 does not count; water detached
+  from the floor within the support above it (a cavity that low) is not
+  seen. Why (2026-12-25): in the Zhou dam break at dx 0.01 the reflected
+  bore plunges over a cavity 0.1-0.3 m high that reaches the gauge H1
+  (0.495 m from the wall) at t sqrt(g/H) 5.9-7.5; fromBottom then reads
+  the few centimetres under the cavity, the measured record 0.5-0.7 H.
 
   The elevation is absolute (the y coordinate of the surface [m]). A dry
   line (C < 0.5 everywhere; fromBottom: no column) gives the floor under it,
@@ -51,7 +68,7 @@
           gaugeLocations  ((0.05 0 1.05) (0.5 0 1.05));  // (x ymin ymax) [m]
           // or:  x (0.05 0.5);  yRange (0 1.05);  (yRange optional)
           phase           water;     // default: the liquid (largest rho0)
-          scan            fromTop;   // fromTop (default) | fromBottom
+          scan            fromTop;   // fromTop (default) | fromBottom | wetLength
           frame           lab;       // lab (default) | tank
       }
 
@@ -99,7 +116,8 @@ private:
     SamplingFrame frame_;
     std::vector<Gauge> gauges_;
     int phase_ = -1;            //!< phase of the colour function (-1: all fluid)
-    bool fromBottom_ = false;   //!< scan fromBottom: top of the liquid connected to ymin
+    enum class Scan { fromTop, fromBottom, wetLength };
+    Scan scan_ = Scan::fromTop;
     SampleTable* table_ = nullptr;
     std::vector<double> values_;
     ParticleSubsetSearch search_;
