@@ -37,3 +37,9 @@ foreach(label cli regression long)
                          ENVIRONMENT OMP_NUM_THREADS=1 SKIP_RETURN_CODE 77)
   endforeach()
 endforeach()
+
+# tests/benchmark/pairLoopSymmetric: gather against symmetric pair evaluation (issue 14),
+# a stand-alone measurement, not a test (build/bin/pairLoopSymmetric)
+add_executable(pairLoopSymmetric ${CMAKE_CURRENT_SOURCE_DIR}/benchmark/pairLoopSymmetric.C)
+target_link_libraries(pairLoopSymmetric PRIVATE OpenMP::OpenMP_CXX)
+sph_target_defaults(pairLoopSymmetric)
