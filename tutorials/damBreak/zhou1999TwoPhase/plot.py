@@ -7,6 +7,9 @@ postProcessing/validation.dat, one line per run (twoPhase, singlePhase):
   h1RmsError, h2RmsError   RMS of (h_sph - h_exp)/H over the stable stages the paper names
                            (gauge 1: t* 3.0-5.5, gauge 2: t* 2.3-6.3), within the simulated time
   pMeanRatio               mean wall pressure (sensor-face average) over t* 3-5.5 / measured
+  h1RmsErrorTo8, h2RmsErrorTo8   the same RMS over the whole record to t* = 8 (the reflected bore
+                           and, with air, the water-air mixture at the wall after t* 6, which the
+                           windows leave out; the gauges scan fromBottom, README "Accuracy")
 and on the twoPhase line
   h1SingleTwoRms, h2SingleTwoRms   RMS difference of the two runs' gauges over t* < 5.5 (before
                            the cavity closes; the paper: "almost no difference")
@@ -189,6 +192,7 @@ for name, r in runs.items():
            "particleStepsPerSecond": run["particleStepsPerSecond"], "threads": run["threads"], "guardShare": run["guardShare"],
            "h1RmsError": rms_vs(r, e1t, e1, "h1", 3.0, 5.5), "h2RmsError": rms_vs(r, e2t, e2, "h2", 2.3, 6.3),
            "pMeanRatio": p_mean_ratio(r), "tStarMax": float(r["ts"].max()),
+           "h1RmsErrorTo8": rms_vs(r, e1t, e1, "h1", 0.0, 8.0), "h2RmsErrorTo8": rms_vs(r, e2t, e2, "h2", 0.0, 8.0),
            "h1SingleTwoRms": diff.get("h1", float("nan")) if name == "twoPhase" else float("nan"),
            "h2SingleTwoRms": diff.get("h2", float("nan")) if name == "twoPhase" else float("nan")}
     row.update({k: (closure[k] if name == "twoPhase" else float("nan")) for k in CAVITY_KEYS})
