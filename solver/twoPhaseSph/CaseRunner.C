@@ -200,7 +200,8 @@ void logSetup(const SphSolver& solver, std::size_t nFluid)
     Info
          << "Schemes:   kernel " << d.schemes.kernel.name()
          << ", dx " << d.schemes.dx << ", h " << d.schemes.h
-         << ", boundary " << m.boundary->name() << (m.boundary->mirrorVelocity() ? " (mirrorVelocity)" : "") << (m.boundary->mirrorPressure() ? " (mirrorPressure)" : "")
+         << ", boundary " << m.boundary->name() << (m.boundary->mirrorVelocity() ? " (mirrorVelocity)" : "")
+         << (m.boundary->mirrorPressure() ? " (mirrorPressure)" : "")
          << (m.boundary->noSlip() ? " (noSlip)" : "")
          << ", alpha " << m.viscosity->alpha << (m.viscosity->useSwitch ? " (switch)" : " (constant)")
          << ", XSPH " << m.xsph.epsilon
